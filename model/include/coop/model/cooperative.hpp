@@ -1,0 +1,209 @@
+// The reduced cooperative model of Eq. 13:
+//
+//   H xdd_o + C xd_o + D xd_o + h_g + K (x_o - x_o^d) = h_x^d - h_r + h_o^d - J_e^T h_e + h~_x
+//
+// for an object (mass m_o, inertia J_o about its COM in {O}) rigidly grasped by N >= 1
+// impedance-controlled arms (Eq. 7), each behaving as a virtual body of mass m_i and
+// rotational inertia J_i (in its EE frame) driven by
+//   F_i = M_i xdd_i^d + D_i (xd_i^d - xd_i) + K_i (x_i^d - x_i) + h_i^d + h~_i,
+//   M_i xdd_i + [0; w x J_i w] = F_i - h_i                                 (Eq. 7, 38).
+//
+// Model/Data split (Pinocchio style): CooperativeModel holds the immutable parameters;
+// CooperativeData holds every intermediate and result, preallocated for the model's N. Every
+// algorithm is `algorithm(model, data, state, input)`, works on fixed-size Eigen types and
+// performs no heap allocation.
+//
+// Frames: x_o is the object COM frame {O} in {W}; twists [v; w] and accelerations [a; alpha]
+// are of the COM, world components; wrenches are world components about the point named.
+// J_o and J_i rotate with their bodies; D_i, K_i and their rotational twins are world-frame
+// matrices (3 x 3 SPD or PSD).
+//
+// Where the print differs from the exact reduction (DESIGN §4), the exact form is computed
+// and the printed one is offered beside it, named `...AsPrinted`:
+//  - Eq. 14-15 leave out the gyroscopic terms of anisotropic J_i (w x J_i w); they are in
+//    `coriolis` (exact) and the storage/inertia use J_i in world components.
+//  - Eq. 15 gives the right C xd but C itself is not Christoffel-consistent (Hdot - 2C is not
+//    skew); `coriolis` is built with the time derivative of S(p_oi), `coriolis_as_printed`
+//    is Eq. 15.
+//  - Eq. 6 prints +p_ot x in J_e; the form that holds is -p_ot x (as in Eq. 9).
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "coop/model/grasp.hpp"
+#include "coop/model/spatial.hpp"
+
+namespace coop {
+
+/// Parameters of arm i (Eq. 7), immutable.
+struct ArmParameters {
+  std::string name;
+  Pose grasp;                          ///< ^O x_i: EE frame {X_i} in the object frame {O}
+  double mass = 1.0;                   ///< m_i [kg]
+  Mat3 inertia = Mat3::Identity();     ///< J_i [kg m^2] about the EE origin, in {X_i}
+  Mat3 damping = Mat3::Zero();         ///< d_i [N s/m], world frame
+  Mat3 stiffness = Mat3::Zero();       ///< k_i [N/m], world frame
+  Mat3 rot_damping = Mat3::Zero();     ///< delta_i [N m s/rad], world frame
+  Mat3 rot_stiffness = Mat3::Zero();   ///< kappa_i [N m/rad], world frame
+};
+
+/// Parameters of the object, immutable.
+struct ObjectParameters {
+  double mass = 1.0;                ///< m_o [kg]
+  Mat3 inertia = Mat3::Identity();  ///< J_o [kg m^2] about the COM, in {O}
+  Pose tool;                        ///< ^O x_t: tool frame {T} in {O}
+};
+
+/// The cooperative system's parameters. Construct with makeCooperativeModel, which validates.
+struct CooperativeModel {
+  ObjectParameters object;
+  std::vector<ArmParameters> arms;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  ///< g [m/s^2], world
+
+  int numArms() const { return static_cast<int>(arms.size()); }
+};
+
+/// Validates the parameters (N >= 1, positive masses, SPD inertias, symmetric PSD damping and
+/// stiffness, finite numbers, unit quaternions) and returns the model. Throws
+/// std::invalid_argument naming the offending parameter.
+CooperativeModel makeCooperativeModel(ObjectParameters object, std::vector<ArmParameters> arms,
+                                      const Vec3& gravity = Vec3(0.0, 0.0, -9.81));
+
+/// True when m is symmetric (to 1e-12 relative) and positive definite (LDLT with positive
+/// pivots).
+bool isSymmetricPositiveDefinite(const Mat3& m);
+/// True when m is symmetric (to 1e-12 relative) and positive semi-definite.
+bool isSymmetricPositiveSemiDefinite(const Mat3& m);
+/// True when m is symmetric to 1e-12 relative.
+bool isSymmetric(const Mat3& m);
+
+/// Object state: pose of {O} (COM) in {W} and twist [v; w] of the COM (world).
+struct ObjectState {
+  Pose pose;
+  Vec6 twist = Vec6::Zero();
+};
+
+/// Inputs of Eq. 13 for one evaluation. Sized for N arms by the constructor; reuse it.
+struct CooperativeInput {
+  explicit CooperativeInput(int num_arms = 0)
+      : arm_wrenches(num_arms, Vec6::Zero()), arm_disturbances(num_arms, Vec6::Zero()) {}
+
+  Motion desired;                      ///< x_o^d, xd_o^d, xdd_o^d of {O} (world)
+  std::vector<Vec6> arm_wrenches;      ///< h_i^d (N): world, about grasp point i
+  Vec6 tool_wrench = Vec6::Zero();     ///< h_e: wrench the tool exerts on the environment
+                                       ///< (world, about the tool point); -h_e acts on {O}
+  Vec6 object_disturbance = Vec6::Zero();  ///< h~_o: wrench on the object about its COM
+  std::vector<Vec6> arm_disturbances;  ///< h~_i (N): world, about grasp point i
+};
+
+/// Inputs of Eq. 13 as a function of time and object state, for the plants' integrators
+/// (reduced and reference alike): called at every derivative evaluation, it fills `input`
+/// (already sized for N). Zero-order-held controller outputs are returned unchanged within a
+/// control period; the environment wrench h_e is evaluated from the state continuously.
+using InputFunction =
+    std::function<void(double t, const ObjectState& state, CooperativeInput& input)>;
+
+/// Per-arm intermediates.
+struct ArmData {
+  Vec3 p_oi = Vec3::Zero();      ///< grasp point relative to the COM, world (R_WO ^O p_oi)
+  Mat3 S_pi = Mat3::Zero();      ///< S(p_oi)
+  Mat3 J_W = Mat3::Zero();       ///< J_i in world components (R_WXi J_i R_WXi^T)
+  Motion actual;                 ///< x_i, xd_i of {X_i} by Eq. 8-9 (acceleration: Eq. 10)
+  Motion desired;                ///< x_i^d, xd_i^d, xdd_i^d by Eq. 8-10 from the desired object
+  Vec6 spring_wrench = Vec6::Zero();     ///< K_i (x_i^d - x_i): [k (p^d - p); -kappa e(q, q^d)]
+  Vec6 impedance_force = Vec6::Zero();   ///< F_i of Eq. 7 (world, about the grasp point)
+  Vec6 velocity_bias = Vec6::Zero();     ///< b_i = [w x (w x p_oi); 0] of Eq. 10
+  Vec6 gyroscopic = Vec6::Zero();        ///< [0; w x J_i w], the term Eq. 14-15 leave out
+  Vec6 grasp_wrench = Vec6::Zero();      ///< h_i (Eq. 38): EE i on the object, about grasp pt
+};
+
+/// Workspace and results of the reduced model, preallocated for the model's N.
+struct CooperativeData {
+  explicit CooperativeData(const CooperativeModel& model);
+
+  std::vector<ArmData> arms;
+  Mat3 R_WO = Mat3::Identity();    ///< object orientation
+  Mat3 J_o_W = Mat3::Identity();   ///< J_o in world components
+  Vec3 p_ot = Vec3::Zero();        ///< tool point relative to the COM, world
+  Vec6 pose_error = Vec6::Zero();  ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
+
+  Mat6 H = Mat6::Zero();                   ///< Eq. 14 (with J in world components)
+  Mat6 C = Mat6::Zero();                   ///< Christoffel-consistent C incl. gyroscopic terms
+  Mat6 C_as_printed = Mat6::Zero();        ///< Eq. 15 as printed (C_o22 = S(w) J_o)
+  Mat6 D = Mat6::Zero();                   ///< Eq. 16
+  Mat6 K = Mat6::Zero();                   ///< Eq. 17
+  Vec6 h_xd = Vec6::Zero();                ///< Eq. 18
+  Vec6 h_r = Vec6::Zero();                 ///< Eq. 19
+  Vec6 h_od = Vec6::Zero();                ///< Eq. 20
+  Vec6 h_x_tilde = Vec6::Zero();           ///< Eq. 21
+  Vec6 h_g = Vec6::Zero();                 ///< gravity wrench [-m_o g; 0]
+  Vec6 tool_wrench_on_com = Vec6::Zero();  ///< J_e^T h_e (Eq. 5-6, sign that holds)
+  Vec6 acceleration = Vec6::Zero();        ///< xdd_o = [a_COM; alpha] (world), Eq. 13 solved
+  double storage = 0.0;                    ///< V of Eq. 27
+
+  Eigen::LLT<Mat6> llt;  ///< factorization of H, reused
+};
+
+/// Eq. 8-10 for every arm, actual and desired (desired from input.desired by the rigid
+/// grasp); also p_oi, S_pi, J_i in world, the per-arm spring wrench and the velocity bias.
+/// Must run before the other algorithms.
+void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
+                          const ObjectState& state, const CooperativeInput& input);
+
+/// Eq. 14: H = H_o + sum_i A_i^T M_i A_i with A_i = [I, S_pi^T; 0, I], M_i = diag(m_i, J_i^W).
+void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data);
+
+/// Christoffel-consistent C (Eq. 15 corrected): sum_i A_i^T M_i Adot_i, built with
+/// d/dt S(p_oi) = S(w x p_oi), plus for every body (object and EEs) the rotational term
+/// (1/2)(S(w) J^W - J^W S(w) - S(J^W w)). C xd equals the exact velocity-product wrench
+/// (including the gyroscopic w x J_i w of anisotropic J_i) and Hdot - 2C is skew-symmetric.
+void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
+                           const ObjectState& state);
+
+/// Eq. 15 as printed, with C_o22 = S(w) J_o^W (the object's gyroscopic term) and no J_i term.
+/// C xd is right for isotropic J_i; Hdot - 2C is not skew-symmetric.
+void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
+                                    const ObjectState& state);
+
+/// Eq. 16: D = sum_i A_i^T diag(d_i, delta_i) A_i.
+void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data);
+
+/// Eq. 17: K = [sum k_i, 0; sum S_pi k_i, sum kappa_i] (not symmetric).
+void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data);
+
+/// Eq. 18-21, h_g and J_e^T h_e: the input wrenches of Eq. 13. h_r (Eq. 19) is evaluated with
+/// the orientation part of x_oi - x_oi^d taken as e(q_i, q_i^d) - e(q_o, q_o^d), which is zero
+/// for desired EE poses that follow from the rigid grasp: the rotational stiffness is all in
+/// K (Eq. 17) and h_r has no orientation part.
+void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
+                          const ObjectState& state, const CooperativeInput& input);
+
+/// Every term of Eq. 13 (H, C, D, K, h_x^d, h_r, h_o^d, h~_x, h_g, J_e^T h_e). Does not
+/// compute C_as_printed (see computeCoriolisMatrixAsPrinted).
+void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
+                         const ObjectState& state, const CooperativeInput& input);
+
+/// Forward dynamics: computeReducedModel, then solve Eq. 13 for xdd_o (data.acceleration) and
+/// the grasp wrenches h_i of Eq. 38 (data.arms[i].grasp_wrench). Returns data.acceleration.
+const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
+                            const ObjectState& state, const CooperativeInput& input);
+
+/// Grasp wrenches h_i (Eq. 38) for a given object acceleration (after computeReducedModel).
+void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
+                          const ObjectState& state, const Vec6& acceleration);
+
+/// Eq. 27 as printed: V = 1/2 xd^T H xd + 1/2 (x_o - x_o^d)^T K (x_o - x_o^d) + x_o^T h_g,
+/// with x_o - x_o^d = data.pose_error and x_o^T h_g = p_o . f_g. Needs computeReducedModel.
+double computeStorageFunction(const CooperativeModel& model, CooperativeData& data,
+                              const ObjectState& state);
+
+/// J_e (Eq. 6) in the form that holds: [I, -S(p_ot); 0, I], so J_e^T h_e shifts h_e from the
+/// tool point to the COM. p_ot: tool point relative to the COM, world.
+Mat6 toolJacobian(const Vec3& p_ot);
+/// J_e exactly as printed in Eq. 6: [I, +S(p_ot); 0, I]. For verification only.
+Mat6 toolJacobianAsPrinted(const Vec3& p_ot);
+
+}  // namespace coop

@@ -1,0 +1,122 @@
+// Spatial algebra of coop: fixed-size types, skew matrices, unit quaternions, roll-pitch-yaw,
+// the orientation error of DESIGN §2, and the frame formulas of the paper's Appendix B
+// (Eq. 45-51).
+//
+// Conventions (DESIGN §2): world frame {W}, Z up. A pose x = [p; q] holds the position of a
+// frame origin and its orientation; quaternions are q = [eta, eps] = [w, x, y, z] in files and
+// interfaces (Eigen stores x, y, z, w: convert only with quatFromWxyz / quatToWxyz). A twist is
+// [v; w] (velocity of the frame origin, angular velocity), an acceleration [a; alpha], a wrench
+// [f; tau] with the torque about the frame origin; all in world components unless a leading
+// frame letter says otherwise.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace coop {
+
+using Vec3 = Eigen::Vector3d;
+using Vec4 = Eigen::Vector4d;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat3 = Eigen::Matrix3d;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Quat = Eigen::Quaterniond;
+
+/// Pose x_AB = [p_AB; q_AB] of frame {B} in frame {A}: origin position (3, in {A}) and
+/// orientation (unit quaternion, R_AB maps {B} components to {A} components).
+struct Pose {
+  Vec3 p = Vec3::Zero();
+  Quat q = Quat::Identity();
+};
+
+/// Motion of a frame: its pose, twist [v; w] (6) and acceleration [a; alpha] (6), all of the
+/// frame origin and in the components of the frame the pose is measured in.
+struct Motion {
+  Pose pose;
+  Vec6 twist = Vec6::Zero();
+  Vec6 acceleration = Vec6::Zero();
+};
+
+/// Cross-product matrix: skew(a) * b == a.cross(b).  The paper's S_p (Eq. 14-21).
+inline Mat3 skew(const Vec3& a) {
+  Mat3 s;
+  s << 0.0, -a.z(), a.y(), a.z(), 0.0, -a.x(), -a.y(), a.x(), 0.0;
+  return s;
+}
+
+/// Quaternion from the file order [w, x, y, z] (no normalization).
+inline Quat quatFromWxyz(double w, double x, double y, double z) { return Quat(w, x, y, z); }
+inline Quat quatFromWxyz(const Vec4& wxyz) { return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]); }
+/// Quaternion to the file order [w, x, y, z].
+inline Vec4 quatToWxyz(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
+
+/// Roll-pitch-yaw (radians) about the fixed axes X, then Y, then Z (DESIGN §2):
+/// q = qz(yaw) (x) qy(pitch) (x) qx(roll).
+Quat quatFromRpy(const Vec3& rpy_rad);
+/// The same with angles in degrees, as fixtures store them (keys ending in `_deg`).
+Quat quatFromRpyDeg(const Vec3& rpy_deg);
+
+/// Orientation error of q against q_d (DESIGN §2): e = 2 sgn(eta_e) eps_e with
+/// q_e = q (x) conj(q_d), world frame (3). The rotational spring torque is -kappa e.
+Vec3 orientationError(const Quat& q, const Quat& q_d);
+
+/// Potential of the isotropic rotational spring -kappa e(q, q_d): 4 kappa (1 - |eta_e|).
+double rotationalSpringPotential(double kappa, const Quat& q, const Quat& q_d);
+
+/// Pose error [p - p_d; e(q, q_d)] (6), world frame: the paper's (x - x^d).
+Vec6 poseError(const Pose& x, const Pose& x_d);
+
+/// Integrate a unit quaternion over dt with a constant world angular velocity w (exact).
+Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt);
+
+// ----------------------------------------------------------------------------------------
+// Appendix B. Three frames {A}, {B}, {C}. x_AB is {B} in {A}, x_BC is {C} in {B}. Twists and
+// accelerations of {B} in {A} are in {A} components; those of {C} in {B} in {B} components.
+
+/// Eq. 45: ^A x_ac = [^A p_ab + ^A R_B ^B p_bc; ^A q_b (x) ^B q_c].
+Pose composePose(const Pose& x_AB, const Pose& x_BC);
+
+/// Eq. 46: ^A xd_ac = [I, -^A p_bc x; 0, I] ^A xd_ab + diag(R_AB, R_AB) ^B xd_bc,
+/// with ^A p_bc = R_AB ^B p_bc.
+Vec6 composeTwist(const Pose& x_AB, const Vec6& V_AB, const Pose& x_BC, const Vec6& V_BC);
+
+/// Eq. 47 in the form that holds:
+///   ^A xdd_ac = [I, -^A p_bc x; 0, I] ^A xdd_ab + diag(R, R) ^B xdd_bc
+///             + [0, -(w_b x ^A p_bc) x; 0, 0] ^A xd_ab
+///             + [2 w_b x R, 0; 0, w_b x R] ^B xd_bc.
+/// The print has w_b x R in the upper-left block, which drops half of the Coriolis
+/// acceleration 2 w_b x (R ^B v_bc); composeAccelerationAsPrinted evaluates the print so the
+/// verification suite can measure the difference.
+Vec6 composeAcceleration(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB, const Pose& x_BC,
+                         const Vec6& V_BC, const Vec6& A_BC);
+/// Eq. 47 exactly as printed (single Coriolis term). For verification only.
+Vec6 composeAccelerationAsPrinted(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB,
+                                  const Pose& x_BC, const Vec6& V_BC, const Vec6& A_BC);
+
+/// Full motion composition (Eq. 45-47): motion of {C} in {A} from that of {B} in {A} and of
+/// {C} in {B}.
+Motion composeMotion(const Motion& M_AB, const Motion& M_BC);
+
+/// Eq. 48-49, special Case I ({B} not moving in {A}): rotate a twist or an acceleration of {C}
+/// in {B} (B components) into {A} components: diag(R_AB, R_AB) v.
+Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B);
+/// The inverse of rotateSpatial: diag(R_AB^T, R_AB^T) v.
+Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A);
+
+/// Eq. 50, special Case II ({C} fixed in {B}): ^A xd_ac = [I, -p_bc x; 0, I] ^A xd_ab,
+/// p_bc = ^A p_bc (3, {A} components).
+Vec6 shiftTwist(const Vec3& p_bc, const Vec6& V_AB);
+/// Eq. 51, special Case II: ^A xdd_ac = [I, -p_bc x; 0, I] ^A xdd_ab
+///                                      + [0, -(w_b x p_bc) x; 0, 0] ^A xd_ab.
+Vec6 shiftAcceleration(const Vec3& p_bc, const Vec6& V_AB, const Vec6& A_AB);
+
+/// Wrench shift: a wrench [f; tau] about point c becomes [f; tau + (c - o) x f] about point o;
+/// r_oc = c - o (3).  This is the block [I, 0; r_oc x, I] of Eq. 6 (transposed), 11 and 20.
+inline Vec6 shiftWrench(const Vec3& r_oc, const Vec6& h_c) {
+  Vec6 h_o;
+  h_o.head<3>() = h_c.head<3>();
+  h_o.tail<3>() = h_c.tail<3>() + r_oc.cross(h_c.head<3>());
+  return h_o;
+}
+
+}  // namespace coop

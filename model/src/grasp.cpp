@@ -1,0 +1,107 @@
+#include "coop/model/grasp.hpp"
+
+#include <Eigen/Cholesky>
+#include <cassert>
+
+namespace coop {
+
+// Eq. 8-10 (= Eq. 45, 50, 51 with {C} fixed in {B})
+Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
+  Motion ee;
+  ee.pose = composePose(object.pose, grasp_O);                      // Eq. 8
+  const Vec3 p_oi = object.pose.q * grasp_O.p;
+  ee.twist = shiftTwist(p_oi, object.twist);                         // Eq. 9
+  ee.acceleration = shiftAcceleration(p_oi, object.twist, object.acceleration);  // Eq. 10
+  return ee;
+}
+
+// Eq. 11
+Mat6 graspBlock(const Vec3& p_oi) {
+  Mat6 G_i = Mat6::Identity();
+  G_i.block<3, 3>(3, 0) = skew(p_oi);
+  return G_i;
+}
+
+// Eq. 12
+Mat6X graspMatrix(const std::vector<Vec3>& p_oi) {
+  const int n = static_cast<int>(p_oi.size());
+  Mat6X G(6, 6 * n);
+  for (int i = 0; i < n; ++i) G.block<6, 6>(0, 6 * i) = graspBlock(p_oi[i]);
+  return G;
+}
+
+// Eq. 11
+Vec6 applyGraspMatrix(const std::vector<Vec3>& p_oi, const VecX& h_stacked) {
+  assert(h_stacked.size() == 6 * static_cast<Eigen::Index>(p_oi.size()));
+  Vec6 h_o = Vec6::Zero();
+  for (std::size_t i = 0; i < p_oi.size(); ++i)
+    h_o += shiftWrench(p_oi[i], h_stacked.segment<6>(6 * i));
+  return h_o;
+}
+
+namespace {
+// G_i^T y = [y_f + S_i^T y_t; y_t] = [y_f - p_oi x y_t; y_t]
+Vec6 graspBlockTransposeTimes(const Vec3& p_oi, const Vec6& y) {
+  Vec6 h;
+  h.head<3>() = y.head<3>() - p_oi.cross(y.tail<3>());
+  h.tail<3>() = y.tail<3>();
+  return h;
+}
+}  // namespace
+
+// Eq. 23, G^+ = G^T (G G^T)^-1 with G G^T = sum_i G_i G_i^T
+void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, VecX& h_stacked) {
+  const int n = static_cast<int>(p_oi.size());
+  assert(h_stacked.size() == 6 * n);
+  Mat3 sum_S = Mat3::Zero();
+  Mat3 sum_SSt = Mat3::Zero();
+  for (const Vec3& p : p_oi) {
+    const Mat3 S = skew(p);
+    sum_S += S;
+    sum_SSt.noalias() += S * S.transpose();
+  }
+  Mat6 GGt;
+  GGt.block<3, 3>(0, 0) = n * Mat3::Identity();
+  GGt.block<3, 3>(0, 3) = sum_S.transpose();
+  GGt.block<3, 3>(3, 0) = sum_S;
+  GGt.block<3, 3>(3, 3) = sum_SSt + n * Mat3::Identity();
+  const Vec6 y = Eigen::LLT<Mat6>(GGt).solve(h_o);
+  for (int i = 0; i < n; ++i) h_stacked.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
+}
+
+void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi, const std::vector<Mat6>& weights,
+                                     const Vec6& h_o, VecX& h_stacked) {
+  const int n = static_cast<int>(p_oi.size());
+  assert(h_stacked.size() == 6 * n && static_cast<int>(weights.size()) == n);
+  // G W^-1 G^T = sum_i G_i W_i^-1 G_i^T
+  Mat6 GWGt = Mat6::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Mat6 G_i = graspBlock(p_oi[i]);
+    const Mat6 Winv_Gt = Eigen::LLT<Mat6>(weights[i]).solve(G_i.transpose());
+    GWGt.noalias() += G_i * Winv_Gt;
+  }
+  const Vec6 y = Eigen::LLT<Mat6>(GWGt).solve(h_o);
+  for (int i = 0; i < n; ++i)
+    h_stacked.segment<6>(6 * i) =
+        Eigen::LLT<Mat6>(weights[i]).solve(graspBlockTransposeTimes(p_oi[i], y));
+}
+
+MatX graspPseudoInverse(const std::vector<Vec3>& p_oi) {
+  const Mat6X G = graspMatrix(p_oi);
+  const Mat6 GGt = G * G.transpose();
+  return G.transpose() * GGt.inverse();
+}
+
+void applyInternalWrenchProjector(const std::vector<Vec3>& p_oi, const VecX& h_stacked,
+                                  VecX& h_internal) {
+  applyGraspPseudoInverse(p_oi, applyGraspMatrix(p_oi, h_stacked), h_internal);
+  h_internal = h_stacked - h_internal;
+}
+
+MatX internalWrenchProjector(const std::vector<Vec3>& p_oi) {
+  const Mat6X G = graspMatrix(p_oi);
+  const MatX Gp = graspPseudoInverse(p_oi);
+  return MatX::Identity(G.cols(), G.cols()) - Gp * G;
+}
+
+}  // namespace coop
