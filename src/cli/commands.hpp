@@ -1,0 +1,15 @@
+// Subcommands of the `coop` binary. Each lives in its own file (command_<name>.cpp) and
+// registers itself on the application with a register<Name>Command function; main.cpp calls
+// them all and is the one place that catches exceptions (input errors exit 2, usage errors
+// exit 2, anything else exits 1). A command reports bad input by throwing coop::io::InputError
+// and writes nothing to stdout before its input is fully validated.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace coop::cli {
+
+/// `coop eval SCENARIO --state STATE`: the reduced model at one state, as JSON on stdout.
+void registerEvalCommand(CLI::App& app);
+
+}  // namespace coop::cli

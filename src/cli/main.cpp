@@ -1,0 +1,38 @@
+// The `coop` command-line tool. Registers the subcommands (commands.hpp) and is the one place
+// that turns exceptions into exit codes:
+//   0  success (and --help);
+//   2  bad input: a file that cannot be used (coop::io::InputError, one line on stderr naming
+//      the file, the key and the reason) or a command line CLI11 cannot parse;
+//   1  any other failure.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "coop/io/input_error.hpp"
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"coop: force/position control of cooperative manipulation systems"};
+  app.require_subcommand(1);
+  coop::cli::registerEvalCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // prints help, or the usage error to stderr
+    return code == static_cast<int>(CLI::ExitCodes::Success) ? code : kExitBadInput;
+  } catch (const coop::io::InputError& e) {
+    std::cerr << "coop: error: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "coop: failed: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return 0;
+}

@@ -1,0 +1,202 @@
+// `coop eval` through the binary (issue 2): the JSON it prints equals the library's evaluation
+// of the same files, the paper's start is an equilibrium, and bad input exits 2 with one line on
+// stderr and nothing on stdout.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "coop/io/eval_state.hpp"
+#include "coop/io/scenario.hpp"
+#include "coop/model/cooperative.hpp"
+#include "test_io_support.hpp"
+
+#ifndef COOP_BINARY
+#error "COOP_BINARY must be defined by the build (verification/CMakeLists.txt)"
+#endif
+
+using namespace coop;
+using namespace coop::io;
+using namespace coop::io::test;
+
+namespace {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string shellQuoted(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Runs the coop binary with `arguments` (already shell-quoted), capturing stdout, stderr and
+/// the exit code.
+CommandResult runCoop(const std::string& arguments) {
+  ScratchDirectory dir;
+  const std::string err_path = dir.path() + "/stderr.txt";
+  const std::string command =
+      shellQuoted(COOP_BINARY) + " " + arguments + " 2>" + shellQuoted(err_path);
+  CommandResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
+  const int status = pclose(pipe);
+  REQUIRE(WIFEXITED(status));
+  result.exit_code = WEXITSTATUS(status);
+  result.err = readWholeFile(err_path);
+  return result;
+}
+
+CommandResult runEval(const std::string& scenario, const std::string& state) {
+  return runCoop("eval " + shellQuoted(scenario) + " --state " + shellQuoted(state));
+}
+
+template <int Rows, int Cols>
+Eigen::Matrix<double, Rows, Cols> matrixFromJson(const nlohmann::json& rows) {
+  REQUIRE(rows.is_array());
+  REQUIRE(rows.size() == static_cast<std::size_t>(Rows));
+  Eigen::Matrix<double, Rows, Cols> m;
+  for (int r = 0; r < Rows; ++r) {
+    REQUIRE(rows[r].size() == static_cast<std::size_t>(Cols));
+    for (int c = 0; c < Cols; ++c) m(r, c) = rows[r][c].get<double>();
+  }
+  return m;
+}
+
+Vec6 vec6FromJson(const nlohmann::json& list) {
+  REQUIRE(list.is_array());
+  REQUIRE(list.size() == 6);
+  Vec6 v;
+  for (int i = 0; i < 6; ++i) v[i] = list[i].get<double>();
+  return v;
+}
+
+std::size_t countLines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace
+
+TEST_CASE("coop eval prints the library's reduced model for the paper's moving state",
+          "[io][cli]") {
+  const CommandResult run = runEval(paperScenarioPath(), paperMovingStatePath());
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exit_code == 0);
+  CHECK(run.err.empty());
+  const nlohmann::json document = nlohmann::json::parse(run.out);
+
+  // The same evaluation through the library.
+  const Scenario scenario = loadScenario(paperScenarioPath());
+  const EvalState state = loadState(paperMovingStatePath(), scenario.model);
+  const CooperativeModel& model = scenario.model;
+  CooperativeData data(model);
+  const Vec6 acceleration = forwardDynamics(model, data, state.object, state.input);
+  computeCoriolisMatrixAsPrinted(model, data, state.object);
+  const double storage = computeStorageFunction(model, data, state.object);
+
+  CHECK(document.at("arms").get<int>() == 3);
+  const nlohmann::json& reduced = document.at("reduced");
+  // Printed round-trippably, so equal to the last bit.
+  CHECK(vec6FromJson(reduced.at("acceleration")) == acceleration);
+  CHECK(acceleration.norm() > 0.1);  // a moving state: every term contributes
+  CHECK((matrixFromJson<6, 6>(reduced.at("H")) == data.H));
+  CHECK((matrixFromJson<6, 6>(reduced.at("C")) == data.C));
+  CHECK((matrixFromJson<6, 6>(reduced.at("C_paper")) == data.C_as_printed));
+  CHECK((matrixFromJson<6, 6>(reduced.at("D")) == data.D));
+  CHECK((matrixFromJson<6, 6>(reduced.at("K")) == data.K));
+  CHECK(vec6FromJson(reduced.at("h_xd")) == data.h_xd);
+  CHECK(vec6FromJson(reduced.at("h_r")) == data.h_r);
+  CHECK(vec6FromJson(reduced.at("h_od")) == data.h_od);
+  CHECK(vec6FromJson(reduced.at("h_g")) == data.h_g);
+  CHECK(reduced.at("storage").get<double>() == storage);
+  const nlohmann::json& grasp_wrenches = reduced.at("grasp_wrenches");
+  REQUIRE(grasp_wrenches.size() == 3);
+  for (int i = 0; i < 3; ++i) CHECK(vec6FromJson(grasp_wrenches[i]) == data.arms[i].grasp_wrench);
+  // "C" and "C_paper" are different matrices with the same C xd (isotropic J_i).
+  const Vec6& xd = state.object.twist;
+  CHECK((data.C - data.C_as_printed).cwiseAbs().maxCoeff() > 1e-3);
+  CHECK((data.C * xd - data.C_as_printed * xd).norm() < 1e-12 * (1.0 + (data.C * xd).norm()));
+  CHECK(reduced.size() == 12);  // exactly the members issue 2 lists
+}
+
+TEST_CASE("coop eval: the paper's start is an equilibrium", "[io][cli]") {
+  // At rest on the desired pose, the arms' h_i^d = [0, 0, 32.7, 0, 0, 0] carry m_o g = 98.1 N
+  // and the grasp points of Eq. 33 sum to (0, 0, 3), parallel to the forces: no net force or
+  // moment, so xdd_o = 0 and each grasp wrench is its h_i^d.
+  const CommandResult run = runEval(paperScenarioPath(), paperStartStatePath());
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json reduced = nlohmann::json::parse(run.out).at("reduced");
+  CHECK(vec6FromJson(reduced.at("acceleration")).cwiseAbs().maxCoeff() < 1e-12);
+  Vec6 carried;
+  carried << 0, 0, 32.7, 0, 0, 0;
+  for (const nlohmann::json& h : reduced.at("grasp_wrenches")) {
+    CHECK((vec6FromJson(h) - carried).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  // V = x_o^T h_g = p_o . (-m_o g) = -2 * 98.1 at rest on the desired pose (Eq. 27).
+  CHECK(std::abs(reduced.at("storage").get<double>() - (-2.0 * 98.1)) < 1e-12);
+}
+
+TEST_CASE("coop eval: bad input exits 2 with one line on stderr and nothing on stdout",
+          "[io][cli][bad-input]") {
+  ScratchDirectory dir;
+  SECTION("a negative stiffness in the scenario") {
+    YAML::Node root = loadFixtureYaml(paperScenarioPath());
+    root["arms"][1]["impedance"]["stiffness"] = -2.3;
+    const std::string bad = dir.writeYaml("bad_scenario.yaml", root);
+    const CommandResult run = runEval(bad, paperMovingStatePath());
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains(bad + ": arms[1].impedance.stiffness: must be "
+                                                        "positive semi-definite"));
+  }
+  SECTION("a wrench count that does not match the arms") {
+    YAML::Node root = loadFixtureYaml(paperMovingStatePath());
+    root["arm_wrenches"].remove(0);
+    const std::string bad = dir.writeYaml("bad_state.yaml", root);
+    const CommandResult run = runEval(paperScenarioPath(), bad);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains(bad + ": arm_wrenches: expected a list of 3"));
+  }
+  SECTION("a file that does not exist") {
+    const std::string missing = dir.path() + "/missing.yaml";
+    const CommandResult run = runEval(missing, paperMovingStatePath());
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains(missing + ": cannot open"));
+  }
+  SECTION("a YAML syntax error") {
+    const std::string broken = dir.writeText("broken.yaml", "object: {mass: [10\n");
+    const CommandResult run = runEval(broken, paperMovingStatePath());
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains(broken + ": line "));
+  }
+  SECTION("a command line without --state is a usage error") {
+    const CommandResult run = runCoop("eval " + shellQuoted(paperScenarioPath()));
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK_THAT(run.err, Catch::Matchers::Contains("--state"));
+  }
+}
