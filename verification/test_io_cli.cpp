@@ -135,6 +135,49 @@ TEST_CASE("coop eval prints the library's reduced model for the paper's moving s
   CHECK(reduced.size() == 12);  // exactly the members issue 2 lists
 }
 
+TEST_CASE("coop eval prints the Simbody reference beside the reduced model, and they agree",
+          "[io][cli][reference]") {
+  const CommandResult run = runEval(paperScenarioPath(), paperMovingStatePath());
+  INFO("stderr: " << run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json document = nlohmann::json::parse(run.out);
+  CHECK(document.size() == 3);  // arms, reduced, reference
+  const nlohmann::json& reduced = document.at("reduced");
+  const nlohmann::json& reference = document.at("reference");
+  CHECK(reference.size() == 3);  // acceleration, grasp_wrenches, constraint_error
+  const Vec6 a_reduced = vec6FromJson(reduced.at("acceleration"));
+  const Vec6 a_reference = vec6FromJson(reference.at("acceleration"));
+  CHECK((a_reference - a_reduced).norm() <= 1e-9 * a_reduced.norm());
+  REQUIRE(reference.at("grasp_wrenches").size() == 3);
+  for (int i = 0; i < 3; ++i) {
+    const Vec6 h_reduced = vec6FromJson(reduced.at("grasp_wrenches")[i]);
+    const Vec6 h_reference = vec6FromJson(reference.at("grasp_wrenches")[i]);
+    CHECK((h_reference - h_reduced).norm() <= 1e-8 * h_reduced.norm());
+  }
+  const double constraint_error = reference.at("constraint_error").get<double>();
+  CHECK(constraint_error >= 0.0);
+  CHECK(constraint_error < 1e-10);
+}
+
+TEST_CASE("coop eval: an inertia that no rigid body has is refused with exit 2",
+          "[io][cli][bad-input][reference]") {
+  // SPD, so the reduced model accepts it, but the principal moments (0.1, 0.1, 5) violate the
+  // triangle inequality, so the Simbody reference cannot represent the EE body.
+  ScratchDirectory dir;
+  YAML::Node root = loadFixtureYaml(paperScenarioPath());
+  YAML::Node diagonal;
+  diagonal.push_back(0.1);
+  diagonal.push_back(0.1);
+  diagonal.push_back(5.0);
+  root["arms"][2]["impedance"]["inertia"] = diagonal;
+  const std::string bad = dir.writeYaml("nonphysical.yaml", root);
+  const CommandResult run = runEval(bad, paperMovingStatePath());
+  CHECK(run.exit_code == 2);
+  CHECK(run.out.empty());
+  CHECK(countLines(run.err) == 1);
+  CHECK_THAT(run.err, Catch::Matchers::Contains(bad + ": arms[2].impedance.inertia"));
+}
+
 TEST_CASE("coop eval: the paper's start is an equilibrium", "[io][cli]") {
   // At rest on the desired pose, the arms' h_i^d = [0, 0, 32.7, 0, 0, 0] carry m_o g = 98.1 N
   // and the grasp points of Eq. 33 sum to (0, 0, 3), parallel to the forces: no net force or

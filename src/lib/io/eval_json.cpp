@@ -1,6 +1,10 @@
 #include "coop/io/eval_json.hpp"
 
+#include <stdexcept>
+
+#include "coop/io/input_error.hpp"
 #include "coop/io/json.hpp"
+#include "coop/reference/reference_model.hpp"
 
 namespace coop::io {
 
@@ -30,10 +34,27 @@ nlohmann::json reducedEvalToJson(const CooperativeModel& model, const ObjectStat
   return reduced;
 }
 
+nlohmann::json referenceEvalToJson(const CooperativeModel& model, const ObjectState& state,
+                                   const CooperativeInput& input) {
+  const ReferenceEvaluation evaluation = evaluateReference(model, state, input);
+  nlohmann::json reference;
+  reference["acceleration"] = vectorToJson(evaluation.acceleration);
+  reference["grasp_wrenches"] = vectorListToJson(evaluation.grasp_wrenches);
+  reference["constraint_error"] = evaluation.constraint_error;
+  return reference;
+}
+
 nlohmann::json evalToJson(const Scenario& scenario, const EvalState& state) {
   nlohmann::json document;
   document["arms"] = scenario.model.numArms();
   document["reduced"] = reducedEvalToJson(scenario.model, state.object, state.input);
+  try {
+    document["reference"] = referenceEvalToJson(scenario.model, state.object, state.input);
+  } catch (const std::invalid_argument& e) {
+    // The reference refuses parameters Simbody cannot represent (e.g. an inertia that is not
+    // a rigid body's); the message names the key.
+    throw InputError(scenario.path, "", e.what());
+  }
   return document;
 }
 

@@ -22,6 +22,11 @@ nlohmann::json reducedEvalToJson(const CooperativeModel& model, const ObjectStat
 /// The whole eval document for a scenario and a state: {"arms": N, "reduced": {...}}.
 /// Members computed by other implementations (the reference's) are added here beside
 /// "reduced".
+/// The Simbody reference at the same state: {"acceleration", "grasp_wrenches",
+/// "constraint_error"}.
+nlohmann::json referenceEvalToJson(const CooperativeModel& model, const ObjectState& state,
+                                   const CooperativeInput& input);
+
 nlohmann::json evalToJson(const Scenario& scenario, const EvalState& state);
 
 }  // namespace coop::io

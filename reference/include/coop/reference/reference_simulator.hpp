@@ -1,0 +1,80 @@
+// Time integration of the closed-chain reference (see reference_model.hpp for the system):
+// Simbody's error-controlled Runge-Kutta-Merson integrator with projection onto the weld
+// constraints after every step, driven by a coop::InputFunction that is evaluated at every
+// force evaluation.
+#pragma once
+
+#include <memory>
+
+#include "coop/model/cooperative.hpp"
+#include "coop/reference/reference_model.hpp"
+
+namespace coop {
+
+/// Integrator settings, set from outside.
+struct ReferenceIntegratorOptions {
+  double accuracy = 1e-9;               ///< Simbody setAccuracy: relative local error per step
+  double constraint_tolerance = 1e-10;  ///< Simbody setConstraintTolerance (projection target)
+  double maximum_step = 0.0;            ///< largest internal step [s]; 0 leaves it unlimited
+  bool project_every_step = true;       ///< setProjectEveryStep
+  bool use_infinity_norm = true;        ///< max-abs norms for the error and constraint tests
+};
+
+/// Integrator counters since initialize().
+struct ReferenceIntegratorStatistics {
+  long steps_taken = 0;
+  long steps_attempted = 0;
+  long projections = 0;
+  long realizations = 0;
+  long error_test_failures = 0;
+};
+
+/// Integrates the reference plant. Inputs come from the InputFunction, evaluated at every
+/// derivative evaluation with the current time and object state. Each advanceTo call ends
+/// exactly at its target time (no interpolation) and the next call restarts the step from the
+/// state reached, with the derivatives re-evaluated: inputs may therefore jump between calls
+/// (a zero-order-held controller output) without spoiling the error control.
+class ReferenceSimulator {
+ public:
+  ReferenceSimulator(const CooperativeModel& model,
+                     const ReferenceIntegratorOptions& options = ReferenceIntegratorOptions());
+  ~ReferenceSimulator();
+  ReferenceSimulator(ReferenceSimulator&&) noexcept;
+  ReferenceSimulator& operator=(ReferenceSimulator&&) noexcept;
+  ReferenceSimulator(const ReferenceSimulator&) = delete;
+  ReferenceSimulator& operator=(const ReferenceSimulator&) = delete;
+
+  const CooperativeModel& model() const;
+  const ReferenceIntegratorOptions& options() const;
+
+  /// The inputs as a function of (t, object state). May be replaced between advanceTo calls.
+  void setInputFunction(InputFunction inputs);
+  /// Starts at time t0 with the object at `state` and every EE body on its weld (Eq. 8-9).
+  /// Needs an input function. Throws std::invalid_argument for a bad state.
+  void initialize(double t0, const ObjectState& state);
+  /// Integrates to time t (t >= getTime()). Throws std::runtime_error when the integrator
+  /// fails or the state becomes non-finite, std::logic_error before initialize().
+  void advanceTo(double t);
+
+  double getTime() const;
+  /// Object pose (quaternion as integrated by Simbody, normalized) and COM twist.
+  ObjectState getObjectState() const;
+  /// Forward dynamics at the current state (inputs from the input function).
+  ReferenceEvaluation evaluate() const;
+  /// max(position, velocity) weld constraint error at the current state.
+  double getConstraintError() const;
+  ReferenceConstraintErrors getConstraintErrors() const;
+  /// Total power of the weld constraint forces at the current state.
+  double getWeldPower() const;
+  /// Kinetic energy of all bodies + gravity potential of the object (-m_o g . p_o) + the arm
+  /// springs' potentials 1/2 dp^T k_i dp + 4 kappa_i (1 - |eta_e|) about the current desired
+  /// poses. Throws std::logic_error when a rot_stiffness is not isotropic (no potential).
+  double getTotalEnergy() const;
+  ReferenceIntegratorStatistics getStatistics() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace coop
