@@ -7,7 +7,7 @@ include(Catch)
 add_library(coop_catch_main STATIC catch_main.cpp)
 target_link_libraries(coop_catch_main PUBLIC Catch2::Catch2)
 
-add_library(coop_test_support STATIC support/random_system.cpp)
+add_library(coop_test_support STATIC support/random_system.cpp support/newton_euler.cpp)
 target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(coop_test_support PUBLIC coop_model)
 
@@ -22,11 +22,25 @@ function(coop_add_test_suite name prefix)
 endfunction()
 
 coop_add_test_suite(model_tests test_model_ coop_model)
+# The allocation guard replaces malloc and the global operator new, so it is its own executable.
+add_executable(model_alloc_tests alloc/test_model_alloc.cpp)
+target_link_libraries(model_alloc_tests PRIVATE coop_catch_main coop_test_support coop_model)
+catch_discover_tests(model_alloc_tests TEST_PREFIX "model_alloc_tests:" PROPERTIES TIMEOUT 600)
 if(TARGET coop_reference)
   coop_add_test_suite(reference_tests test_reference_ coop_reference)
 endif()
 if(TARGET coop_core)
   coop_add_test_suite(io_tests test_io_ coop_core)
   coop_add_test_suite(control_tests test_control_ coop_core)
+  # The controller's allocation guard interposes the allocators: its own executable.
+  add_executable(control_alloc_tests alloc/test_control_alloc.cpp)
+  target_link_libraries(control_alloc_tests PRIVATE coop_catch_main coop_test_support coop_core)
+  catch_discover_tests(control_alloc_tests TEST_PREFIX "control_alloc_tests:" PROPERTIES TIMEOUT 600)
   coop_add_test_suite(verify_tests test_verify_ coop_core)
+endif()
+# io_tests run the `coop` binary and read the fixtures.
+if(TARGET io_tests)
+  target_compile_definitions(io_tests PRIVATE COOP_BINARY="$<TARGET_FILE:coop>"
+                                              COOP_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
+  add_dependencies(io_tests coop)
 endif()

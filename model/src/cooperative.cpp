@@ -78,14 +78,54 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
 
 // ---------------------------------------------------------------------------------------
 // Algorithms
+//
+// The per-evaluation work is arranged for speed (benchmarks/bench_model.cpp): the sums over the
+// arms that Eq. 14-15 need are taken as mass moments of the grasp points, using
+// S(p) S(p)^T = |p|^2 I - p p^T and S(p) S(w x p) = (w x p) p^T, and the Christoffel rotational
+// term, linear in J, is evaluated once for the sum of all inertias.
 
 namespace {
 
 /// Christoffel-consistent rotational velocity matrix of one body with world inertia J:
 /// (1/2)(S(w) J - J S(w) - S(J w)); times w it gives w x J w, and Jdot - 2 (this) = S(J w).
+/// Linear in J, so the sum over bodies is this matrix of the summed inertias.
 Mat3 rotationalCoriolis(const Mat3& J, const Vec3& w) {
   const Mat3 Sw = skew(w);
-  return 0.5 * (Sw * J - J * Sw - skew(J * w));
+  Mat3 SwJ;
+  SwJ.noalias() = Sw * J;
+  return 0.5 * (SwJ + SwJ.transpose() - skew(J * w));  // J S(w) = -(S(w) J)^T, J symmetric
+}
+
+/// R J R^T: a body-frame inertia in world components.
+Mat3 rotateInertia(const Mat3& R, const Mat3& J) {
+  Mat3 RJ;
+  RJ.noalias() = R * J;
+  Mat3 J_world;
+  J_world.noalias() = RJ * R.transpose();
+  return J_world;
+}
+
+/// The sums over the arms that Eq. 14-15 share: sum m_i, sum m_i p_oi, sum m_i p_oi p_oi^T and
+/// the EE inertias in world components sum J_i^W.
+struct ArmMoments {
+  double mass = 0.0;
+  Vec3 first = Vec3::Zero();
+  Mat3 second = Mat3::Zero();
+  Mat3 inertia = Mat3::Zero();
+};
+
+ArmMoments armMoments(const CooperativeModel& model, const CooperativeData& data) {
+  ArmMoments s;
+  for (int i = 0; i < model.numArms(); ++i) {
+    const double m = model.arms[i].mass;
+    const ArmData& a = data.arms[i];
+    const Vec3 mp = m * a.p_oi;
+    s.mass += m;
+    s.first += mp;
+    s.second.noalias() += mp * a.p_oi.transpose();
+    s.inertia += a.J_W;
+  }
+  return s;
 }
 
 }  // namespace
@@ -94,9 +134,13 @@ Mat3 rotationalCoriolis(const Mat3& J, const Vec3& w) {
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   data.R_WO = state.pose.q.toRotationMatrix();
-  data.J_o_W.noalias() = data.R_WO * model.object.inertia * data.R_WO.transpose();
+  data.J_o_W = rotateInertia(data.R_WO, model.object.inertia);
   data.p_ot.noalias() = data.R_WO * model.object.tool.p;
   data.pose_error = poseError(state.pose, input.desired.pose);
+  // The EE orientation error equals the object's: q_i (x) conj(q_i^d) =
+  // q_o ^O q_i conj(^O q_i) conj(q_o^d) = q_o (x) conj(q_o^d), so e(q_i, q_i^d) = e(q_o, q_o^d).
+  const Vec3 e_o = data.pose_error.tail<3>();
+  const Mat3 R_WOd = input.desired.pose.q.toRotationMatrix();
   const Vec3 w = state.twist.tail<3>();
   const int n = model.numArms();
   for (int i = 0; i < n; ++i) {
@@ -104,76 +148,61 @@ void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
     ArmData& a = data.arms[i];
     a.p_oi.noalias() = data.R_WO * arm.grasp.p;
     a.S_pi = skew(a.p_oi);
-    a.actual.pose.p = state.pose.p + a.p_oi;                 // Eq. 8
-    a.actual.pose.q = state.pose.q * arm.grasp.q;            // Eq. 8
-    a.actual.twist = shiftTwist(a.p_oi, state.twist);        // Eq. 9
-    const Mat3 R_WX = data.R_WO * arm.grasp.q.toRotationMatrix();
-    a.J_W.noalias() = R_WX * arm.inertia * R_WX.transpose();
-    a.desired = rigidGraspMotion(input.desired, arm.grasp);  // Eq. 8-10 on the desired object
-    a.velocity_bias.head<3>() = w.cross(w.cross(a.p_oi));    // Eq. 10, velocity term
+    a.actual.pose.p = state.pose.p + a.p_oi;           // Eq. 8
+    a.actual.pose.q = state.pose.q * arm.grasp.q;      // Eq. 8
+    a.actual.twist = shiftTwist(a.p_oi, state.twist);  // Eq. 9
+    a.J_W = rotateInertia(a.actual.pose.q.toRotationMatrix(), arm.inertia);
+    // Eq. 8-10 on the desired object (rigidGraspMotion with R_WO^d computed once)
+    const Vec3 p_oi_d = R_WOd * arm.grasp.p;
+    a.desired.pose.p = input.desired.pose.p + p_oi_d;
+    a.desired.pose.q = input.desired.pose.q * arm.grasp.q;
+    a.desired.twist = shiftTwist(p_oi_d, input.desired.twist);
+    a.desired.acceleration =
+        shiftAcceleration(p_oi_d, input.desired.twist, input.desired.acceleration);
+    a.velocity_bias.head<3>() = w.cross(w.cross(a.p_oi));  // Eq. 10, velocity term
     a.velocity_bias.tail<3>().setZero();
     a.gyroscopic.head<3>().setZero();
     a.gyroscopic.tail<3>() = w.cross(a.J_W * w);
     a.spring_wrench.head<3>().noalias() = arm.stiffness * (a.desired.pose.p - a.actual.pose.p);
-    a.spring_wrench.tail<3>().noalias() =
-        -arm.rot_stiffness * orientationError(a.actual.pose.q, a.desired.pose.q);
+    a.spring_wrench.tail<3>().noalias() = -arm.rot_stiffness * e_o;  // -kappa_i e(q_i, q_i^d)
   }
 }
 
-// Eq. 14
+// Eq. 14: H22 = J_o + sum_i (m_i S_pi S_pi^T + J_i) with S S^T = |p|^2 I - p p^T.
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data) {
-  double total_mass = model.object.mass;
-  Mat3 H21 = Mat3::Zero();
-  Mat3 H22 = data.J_o_W;
-  for (int i = 0; i < model.numArms(); ++i) {
-    const double m = model.arms[i].mass;
-    const ArmData& a = data.arms[i];
-    total_mass += m;
-    H21 += m * a.S_pi;
-    H22.noalias() += m * a.S_pi * a.S_pi.transpose();
-    H22 += a.J_W;
-  }
-  data.H.block<3, 3>(0, 0) = total_mass * Mat3::Identity();
+  const ArmMoments s = armMoments(model, data);
+  const Mat3 H21 = skew(s.first);  // sum m_i S_pi
+  data.H.block<3, 3>(0, 0) = (model.object.mass + s.mass) * Mat3::Identity();
   data.H.block<3, 3>(3, 0) = H21;
   data.H.block<3, 3>(0, 3) = H21.transpose();
-  data.H.block<3, 3>(3, 3) = H22;
+  data.H.block<3, 3>(3, 3) =
+      data.J_o_W + s.inertia + s.second.trace() * Mat3::Identity() - s.second;
 }
 
-// Eq. 15, Christoffel-consistent, with the gyroscopic terms of every body.
+// Eq. 15, Christoffel-consistent, with the gyroscopic terms of every body:
+// C12 = sum m_i d/dt(S_pi)^T = -S(w x sum m_i p_oi),
+// C22 = sum S_pi m_i d/dt(S_pi)^T + rotC(J_o + sum J_i) = -S(w) sum m_i p_oi p_oi^T + rotC(..).
 void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state) {
   const Vec3 w = state.twist.tail<3>();
-  Mat3 C12 = Mat3::Zero();
-  Mat3 C22 = rotationalCoriolis(data.J_o_W, w);
-  for (int i = 0; i < model.numArms(); ++i) {
-    const double m = model.arms[i].mass;
-    const ArmData& a = data.arms[i];
-    const Mat3 mSdotT = -m * skew(w.cross(a.p_oi));  // m_i d/dt(S_pi)^T
-    C12 += mSdotT;
-    C22.noalias() += a.S_pi * mSdotT;
-    C22 += rotationalCoriolis(a.J_W, w);  // gyroscopic term of J_i (absent from Eq. 14-15)
-  }
-  data.C.setZero();
-  data.C.block<3, 3>(0, 3) = C12;
-  data.C.block<3, 3>(3, 3) = C22;
+  const ArmMoments s = armMoments(model, data);
+  data.C.block<6, 3>(0, 0).setZero();
+  data.C.block<3, 3>(0, 3) = -skew(w.cross(s.first));
+  data.C.block<3, 3>(3, 3).noalias() = rotationalCoriolis(data.J_o_W + s.inertia, w);
+  data.C.block<3, 3>(3, 3).noalias() -= skew(w) * s.second;
 }
 
-// Eq. 15 as printed.
+// Eq. 15 as printed: C12 = sum m_i S_w S_pi^T = S_w S(sum m_i p_oi)^T,
+// C22 = C_o22 + sum S_pi m_i S_w S_pi^T = S_w J_o + S(sum m_i (w . p_oi) p_oi).
 void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
                                     const ObjectState& state) {
-  const Mat3 Sw = skew(state.twist.tail<3>());
-  Mat3 C12 = Mat3::Zero();
-  Mat3 C22 = Sw * data.J_o_W;  // C_o22
-  for (int i = 0; i < model.numArms(); ++i) {
-    const double m = model.arms[i].mass;
-    const ArmData& a = data.arms[i];
-    const Mat3 mSwSt = m * Sw * a.S_pi.transpose();
-    C12 += mSwSt;
-    C22.noalias() += a.S_pi * mSwSt;
-  }
-  data.C_as_printed.setZero();
-  data.C_as_printed.block<3, 3>(0, 3) = C12;
-  data.C_as_printed.block<3, 3>(3, 3) = C22;
+  const Vec3 w = state.twist.tail<3>();
+  const Mat3 Sw = skew(w);
+  const ArmMoments s = armMoments(model, data);
+  data.C_as_printed.block<6, 3>(0, 0).setZero();
+  data.C_as_printed.block<3, 3>(0, 3).noalias() = Sw * skew(s.first).transpose();
+  data.C_as_printed.block<3, 3>(3, 3).noalias() = Sw * data.J_o_W;  // C_o22
+  data.C_as_printed.block<3, 3>(3, 3) += skew(s.second * w);
 }
 
 // Eq. 16
@@ -182,7 +211,8 @@ void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) 
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     const ArmData& a = data.arms[i];
-    const Mat3 Sd = a.S_pi * arm.damping;
+    Mat3 Sd;
+    Sd.noalias() = a.S_pi * arm.damping;
     D11 += arm.damping;
     D21 += Sd;
     D22.noalias() += Sd * a.S_pi.transpose();
@@ -216,35 +246,33 @@ void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
   data.h_r.setZero();
   data.h_od.setZero();
   data.h_x_tilde = input.object_disturbance;
-  const Vec3 e_o = data.pose_error.tail<3>();
   const Vec3 p_od = input.desired.pose.p;
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     ArmData& a = data.arms[i];
-    const Vec3 acc_d = a.desired.acceleration.head<3>();
-    const Vec3 alpha_d = a.desired.acceleration.tail<3>();
-    const Vec3 v_d = a.desired.twist.head<3>();
-    const Vec3 w_d = a.desired.twist.tail<3>();
-    // Eq. 18: sum_i [m, 0; S m, J] xdd_i^d + [d, 0; S d, delta] xd_i^d
+    // Eq. 18: sum_i [m, 0; S m, J] xdd_i^d + [d, 0; S d, delta] xd_i^d, i.e. the wrench
+    // M_i xdd_i^d + D_i xd_i^d shifted from the grasp point to the COM.
     Vec6 motion_wrench;
-    motion_wrench.head<3>().noalias() = arm.mass * acc_d + arm.damping * v_d;
-    motion_wrench.tail<3>().noalias() = a.J_W * alpha_d + arm.rot_damping * w_d;
-    data.h_xd.head<3>() += motion_wrench.head<3>();
-    data.h_xd.tail<3>().noalias() += motion_wrench.tail<3>() + a.S_pi * motion_wrench.head<3>();
-    // Eq. 19: sum_i [k, 0; S k, kappa] (x_oi - x_oi^d)
+    motion_wrench.head<3>().noalias() =
+        arm.mass * a.desired.acceleration.head<3>() + arm.damping * a.desired.twist.head<3>();
+    motion_wrench.tail<3>().noalias() =
+        a.J_W * a.desired.acceleration.tail<3>() + arm.rot_damping * a.desired.twist.tail<3>();
+    data.h_xd += shiftWrench(a.p_oi, motion_wrench);
+    // Eq. 19: sum_i [k, 0; S k, kappa] (x_oi - x_oi^d). The orientation part
+    // e(q_i, q_i^d) - e(q_o, q_o^d) is zero (see computeArmKinematics).
     const Vec3 dp_oi = a.p_oi - (a.desired.pose.p - p_od);
-    const Vec3 de_oi = orientationError(a.actual.pose.q, a.desired.pose.q) - e_o;
-    const Vec3 f_r = arm.stiffness * dp_oi;
-    data.h_r.head<3>() += f_r;
-    data.h_r.tail<3>().noalias() += a.S_pi * f_r + arm.rot_stiffness * de_oi;
+    Vec6 spring_r;
+    spring_r.head<3>().noalias() = arm.stiffness * dp_oi;
+    spring_r.tail<3>().setZero();
+    data.h_r += shiftWrench(a.p_oi, spring_r);
     // Eq. 20 and 21
     data.h_od += shiftWrench(a.p_oi, input.arm_wrenches[i]);
     data.h_x_tilde += shiftWrench(a.p_oi, input.arm_disturbances[i]);
     // Eq. 7: F_i = M_i xdd_i^d + D_i (xd_i^d - xd_i) + K_i (x_i^d - x_i) + h_i^d + h~_i
-    const Vec6 dv = a.desired.twist - a.actual.twist;
-    a.impedance_force.head<3>().noalias() = arm.mass * acc_d + arm.damping * dv.head<3>();
-    a.impedance_force.tail<3>().noalias() = a.J_W * alpha_d + arm.rot_damping * dv.tail<3>();
-    a.impedance_force += a.spring_wrench + input.arm_wrenches[i] + input.arm_disturbances[i];
+    a.impedance_force =
+        motion_wrench + a.spring_wrench + input.arm_wrenches[i] + input.arm_disturbances[i];
+    a.impedance_force.head<3>().noalias() -= arm.damping * a.actual.twist.head<3>();
+    a.impedance_force.tail<3>().noalias() -= arm.rot_damping * a.actual.twist.tail<3>();
   }
   data.h_g.head<3>() = -model.object.mass * model.gravity;
   data.h_g.tail<3>().setZero();
@@ -280,9 +308,9 @@ void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
 const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input) {
   computeReducedModel(model, data, state, input);
-  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde -
-             data.h_g;
-  rhs.noalias() -= (data.C + data.D) * state.twist;
+  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde - data.h_g;
+  rhs.noalias() -= data.C.rightCols<3>() * state.twist.tail<3>();  // C has zero left columns
+  rhs.noalias() -= data.D * state.twist;
   rhs.noalias() -= data.K * data.pose_error;
   data.llt.compute(data.H);
   data.acceleration = data.llt.solve(rhs);
@@ -295,8 +323,8 @@ double computeStorageFunction(const CooperativeModel& model, CooperativeData& da
                               const ObjectState& state) {
   const Vec6& xd = state.twist;
   const Vec6& e = data.pose_error;
-  data.storage = 0.5 * xd.dot(data.H * xd) + 0.5 * e.dot(data.K * e) +
-                 state.pose.p.dot(data.h_g.head<3>());
+  data.storage =
+      0.5 * xd.dot(data.H * xd) + 0.5 * e.dot(data.K * e) + state.pose.p.dot(data.h_g.head<3>());
   (void)model;
   return data.storage;
 }
