@@ -33,8 +33,8 @@ endforeach()
 
 if(COOP_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(verification)
 endif()
+add_subdirectory(verification)  # its suite only with COOP_BUILD_TESTS
 
 if(COOP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)

@@ -1,15 +1,50 @@
-# The verification suite: Catch2 test executables registered with CTest, one per layer.
-# Test sources are picked up by prefix: test_model_*.cpp, test_reference_*.cpp, test_io_*.cpp,
-# test_control_*.cpp, test_verify_*.cpp.
+# verification/: the independent checks (support/: random systems, the Newton-Euler solver),
+# the library behind `coop verify` (lib/), and the Catch2 suite (test_*.cpp) that asserts the
+# same checks. The libraries are always built (the CLI's `verify` needs them); the suite only
+# with COOP_BUILD_TESTS.
+
+add_library(coop_test_support STATIC support/random_system.cpp support/newton_euler.cpp)
+target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(coop_test_support PUBLIC coop_model)
+
+# The library behind `coop verify` (issue 5): the check framework, the report writers and the
+# checks (verification/lib). The Catch2 suite verify_tests asserts the same check functions the
+# report runs; the `coop` binary links it for its verify command (linked from here because this
+# directory is configured after src/; CMP0079 allows it).
+if(TARGET coop_core AND TARGET coop_reference)
+  file(GLOB coop_verification_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/src/*.cpp)
+  add_library(coop_verification STATIC ${coop_verification_sources})
+  target_include_directories(coop_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
+  # (nlohmann_json comes with coop_core; its imported target is local to src/.)
+  target_link_libraries(coop_verification PUBLIC coop_core coop_reference coop_test_support)
+  # The git revision at configure time: the report's fallback when git is not available at run
+  # time (read-only command).
+  execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE coop_configure_git_revision OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET RESULT_VARIABLE coop_git_result)
+  if(NOT coop_git_result EQUAL 0)
+    set(coop_configure_git_revision "unknown")
+  endif()
+  target_compile_definitions(
+    coop_verification PRIVATE COOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                              COOP_GIT_REVISION="${coop_configure_git_revision}"
+                              COOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET coop)
+    target_link_libraries(coop PRIVATE coop_verification)
+  endif()
+endif()
+
+if(NOT COOP_BUILD_TESTS)
+  return()
+endif()
+
+# The Catch2 suites registered with CTest, one per layer. Test sources are picked up by prefix:
+# test_model_*.cpp, test_reference_*.cpp, test_io_*.cpp, test_control_*.cpp, test_verify_*.cpp.
 find_package(Catch2 REQUIRED)
 include(Catch)
 
 add_library(coop_catch_main STATIC catch_main.cpp)
 target_link_libraries(coop_catch_main PUBLIC Catch2::Catch2)
-
-add_library(coop_test_support STATIC support/random_system.cpp support/newton_euler.cpp)
-target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(coop_test_support PUBLIC coop_model)
 
 # coop_add_test_suite(NAME PREFIX LIBS...): one executable from all PREFIX*.cpp files.
 function(coop_add_test_suite name prefix)
@@ -43,4 +78,15 @@ if(TARGET io_tests)
   target_compile_definitions(io_tests PRIVATE COOP_BINARY="$<TARGET_FILE:coop>"
                                               COOP_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
   add_dependencies(io_tests coop)
+endif()
+if(TARGET verify_tests AND TARGET coop_verification)
+  target_link_libraries(verify_tests PRIVATE coop_verification)
+endif()
+if(TARGET coop AND TARGET coop_verification)
+  # `coop verify --quick` is part of CTest (issue 5: <= 1 minute on the project machine).
+  # The printed-equation records the reference suites write (to their working directory, this
+  # build directory, unless COOP_RESULTS_DIR is set) fill the report's table when present.
+  add_test(NAME verify_quick COMMAND coop verify --quick --out ${CMAKE_BINARY_DIR}/verify-quick
+                                     --results ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(verify_quick PROPERTIES TIMEOUT 300)
 endif()

@@ -12,4 +12,10 @@ namespace coop::cli {
 /// `coop eval SCENARIO --state STATE`: the reduced model at one state, as JSON on stdout.
 void registerEvalCommand(CLI::App& app);
 
+/// `coop verify [--out DIR] [--quick] [--seed N]`: every cross-check, report.md and report.html.
+void registerVerifyCommand(CLI::App& app);
+
+/// `coop simulate SCENARIO [--plant ..] [--out DIR] [--seed N] [--noise on|off] [--duration T]`.
+void registerSimulateCommand(CLI::App& app);
+
 }  // namespace coop::cli

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   CLI::App app{"coop: force/position control of cooperative manipulation systems"};
   app.require_subcommand(1);
   coop::cli::registerEvalCommand(app);
+  coop::cli::registerVerifyCommand(app);
+  coop::cli::registerSimulateCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,112 @@
+// `coop simulate SCENARIO [--plant reduced|reference] [--out DIR] [--seed N] [--noise on|off]
+//  [--duration T]`: the closed loop of Fig. 4 on one plant, writing trajectory.csv,
+// summary.json and the paper's Fig. 7-14 as SVG to DIR (issue 4).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "commands.hpp"
+#include "coop/io/input_error.hpp"
+#include "coop/sim/output.hpp"
+#include "coop/sim/scenario_sections.hpp"
+
+namespace coop::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string scenario_path;
+  std::string plant = "reduced";
+  std::string out = "simulation";
+  long long seed = -1;  // < 0: the scenario's noise.seed
+  std::string noise;    // empty: the scenario's noise.enabled
+  double duration = -1.0;
+};
+
+void runSimulateCommand(const SimulateOptions& o) {
+  sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(o.scenario_path);
+  const sim::PlantKind kind =
+      o.plant == "reference" ? sim::PlantKind::Reference : sim::PlantKind::Reduced;
+  sim::RunOptions run;
+  run.duration = o.duration > 0.0 ? o.duration : scenario.simulation.duration;
+  run.noise = o.noise.empty() ? scenario.noise.enabled : o.noise == "on";
+  run.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise.seed;
+  if (kind == sim::PlantKind::Reference && !sim::referencePlantAvailable())
+    throw std::runtime_error("--plant reference: coop was built without the Simbody reference");
+
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec || !fs::is_directory(o.out))
+    throw std::runtime_error("cannot create the output directory " + o.out);
+
+  const bool terminal = isatty(STDERR_FILENO) == 1;
+  if (terminal)
+    run.progress = [](double t, double duration) {
+      std::fprintf(stderr, "\rcoop simulate: t = %7.2f / %.2f s (%3.0f %%)", t, duration,
+                   100.0 * t / duration);
+      std::fflush(stderr);
+    };
+  auto plant = sim::makePlant(kind, scenario.model, scenario.simulation.reduced,
+                              scenario.simulation.reference);
+  const sim::RunResult result = sim::runClosedLoop(scenario, *plant, run);
+  if (terminal) std::fprintf(stderr, "\r%60s\r", "");
+
+  const sim::RunDescription description{o.scenario_path};
+  const std::string csv = "trajectory.csv";
+  sim::writeTrajectoryCsv((fs::path(o.out) / csv).string(), scenario, result, description);
+  std::vector<std::string> files{csv};
+  std::string figure_error;
+  try {
+    for (const std::string& f : sim::writeFigures(o.out, csv, scenario, result)) files.push_back(f);
+  } catch (const std::exception& e) {
+    figure_error = e.what();
+    for (const sim::FigureSpec& f : sim::paperFigures())  // no stale figures of an older run
+      fs::remove(fs::path(o.out) / f.file, ec);
+    std::cerr << "coop simulate: warning: no figures: " << figure_error << '\n';
+  }
+  files.push_back("summary.json");
+  const auto summary = sim::summaryJson(scenario, result, description, files, figure_error);
+  sim::writeFileAtomically((fs::path(o.out) / "summary.json").string(), summary.dump(2) + "\n");
+
+  if (!result.complete)
+    throw std::runtime_error("simulation stopped at t = " + std::to_string(result.end_time) +
+                             " s: " + result.failure + " (what was computed is in " + o.out +
+                             ", marked incomplete)");
+  const auto& acceptance = summary["acceptance"];
+  std::cout << "coop simulate: " << sim::plantName(kind) << " plant, " << result.end_time
+            << " s simulated in " << result.wall_seconds << " s; noise "
+            << (result.noise ? "on" : "off") << ", seed " << result.seed << "; acceptance "
+            << (result.noise ? "not applicable (noise on)"
+                             : (acceptance["passed"].get<bool>() ? "passed" : "FAILED"))
+            << "; files in " << o.out << '\n';
+}
+
+}  // namespace
+
+void registerSimulateCommand(CLI::App& app) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Run the closed loop (controller Eq. 4, 22-26, peeling environment, noise) on one plant "
+      "and write trajectory.csv, summary.json and the paper's Figures 7-14 (SVG)");
+  cmd->add_option("scenario", options->scenario_path, "scenario file (YAML)")->required();
+  cmd->add_option("--plant", options->plant, "plant: reduced (Eq. 13) or reference (Simbody)")
+      ->check(CLI::IsMember({"reduced", "reference"}));
+  cmd->add_option("--out", options->out, "output directory (created)");
+  cmd->add_option("--seed", options->seed, "noise seed (default: the scenario's noise.seed)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--noise", options->noise, "on or off (default: the scenario's noise.enabled)")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--duration", options->duration,
+                  "simulated time [s] (default: the scenario's simulation.duration)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([options] { runSimulateCommand(*options); });
+}
+
+}  // namespace coop::cli

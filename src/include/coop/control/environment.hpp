@@ -1,0 +1,38 @@
+// The peeling environment (DESIGN §6, the paper's Eq. 35-36 as we read them).
+//
+// The surface is the X-Z plane of the constraint frame {C}; material lies where ^C y > 0.
+// Depth of cut d_m = max(0, ^C y_t). With the tangential tool velocity v_tan (the {C} x and z
+// components of the tool point's velocity), the machining model acting ON THE TOOL is
+//   force  -A_f d_m v_tan - A_n d_m |v_tan| e_y,   torque  -A_tau d_m |v_tan| e_y   (Eq. 36),
+// e_y the surface normal. h_e, the wrench the tool exerts on the environment (what the
+// force/torque sensor reads, DESIGN §2), is the negative of that, world components, about the
+// tool point.
+#pragma once
+
+#include "coop/model/spatial.hpp"
+
+namespace coop::control {
+
+struct PeelingEnvironmentParameters {
+  Pose surface;                     ///< {C} in {W} (Eq. 35)
+  double force_coefficient = 0.0;   ///< A_f [N s/m^2]
+  double torque_coefficient = 0.0;  ///< A_tau [N s]
+  double normal_coefficient = 0.0;  ///< A_n [N s/m^2] (optional normal thrust)
+};
+
+/// Throws std::invalid_argument naming the parameter when a coefficient is negative or not
+/// finite, or the surface pose is not finite with a unit quaternion.
+void validate(const PeelingEnvironmentParameters& parameters);
+
+/// d_m = max(0, ^C y_t) for the tool point p_Wt (world).
+double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_Wt);
+
+/// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world).
+Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,
+                       const Vec6& tool_twist_W);
+
+/// Pose, twist and acceleration of a frame fixed in {W} ({C}) seen from {C}: ^C x = x_WC^-1 x,
+/// twist and acceleration rotated into {C} (Eq. 45 inverted, Eq. 48-49 with R_WC^T).
+Motion motionInFrame(const Pose& x_WC, const Motion& motion_W);
+
+}  // namespace coop::control

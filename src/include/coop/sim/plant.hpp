@@ -1,0 +1,99 @@
+// The plants the controller closes its loop around: the reduced model (Eq. 13 integrated with
+// Boost.Odeint) and the Simbody closed-chain reference. Both take their inputs from one
+// coop::InputFunction, evaluated at every derivative evaluation, and treat each advanceTo
+// boundary as a possible jump of the inputs (zero-order-held controller output).
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "coop/model/cooperative.hpp"
+
+namespace coop::sim {
+
+enum class PlantKind { Reduced, Reference };
+
+/// "reduced" / "reference".
+const char* plantName(PlantKind kind);
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual PlantKind kind() const = 0;
+  virtual void setInputFunction(InputFunction inputs) = 0;
+  /// Starts at t0 with the object at `state` (needs the input function).
+  virtual void initialize(double t0, const ObjectState& state) = 0;
+  /// Integrates to t >= the current time. Throws std::runtime_error when it cannot.
+  virtual void advanceTo(double t) = 0;
+  virtual double time() const = 0;
+  virtual ObjectState objectState() const = 0;
+  /// Weld constraint error (m / rad, and their rates); 0 for the reduced model, whose grasp is
+  /// exact by construction.
+  virtual double constraintError() const = 0;
+  /// The grasp wrenches h_i (world, about the grasp points) at the current state and inputs.
+  virtual void graspWrenches(std::vector<Vec6>& h) = 0;
+};
+
+/// Integrator settings of the reduced plant.
+struct ReducedPlantOptions {
+  double absolute_tolerance = 1e-10;
+  double relative_tolerance = 1e-10;
+  double initial_step = 1e-4;  ///< first trial step [s]; later periods reuse the last one
+};
+
+/// Eq. 13 (coop::forwardDynamics) integrated with Boost.Odeint's error-controlled
+/// Runge-Kutta-Dormand-Prince 5(4) over each advanceTo interval; state [p, q(w,x,y,z), v, w]
+/// (13), qdot = 1/2 [0; w] (x) q, the quaternion renormalized at the end of each interval.
+/// No heap allocation while integrating.
+class ReducedPlant final : public Plant {
+ public:
+  ReducedPlant(const CooperativeModel& model, const ReducedPlantOptions& options);
+  ~ReducedPlant() override;
+
+  PlantKind kind() const override { return PlantKind::Reduced; }
+  void setInputFunction(InputFunction inputs) override;
+  void initialize(double t0, const ObjectState& state) override;
+  void advanceTo(double t) override;
+  double time() const override { return t_; }
+  ObjectState objectState() const override;
+  double constraintError() const override { return 0.0; }
+  void graspWrenches(std::vector<Vec6>& h) override;
+
+  /// Derivative evaluations since initialize (a cost measure).
+  long evaluations() const { return evaluations_; }
+
+  using StateVector = std::array<double, 13>;
+  /// d/dt of the state at (t, x): calls the input function and forwardDynamics.
+  void derivative(const StateVector& x, StateVector& dxdt, double t);
+
+ private:
+  CooperativeModel model_;
+  ReducedPlantOptions options_;
+  CooperativeData data_;
+  CooperativeInput input_;
+  InputFunction inputs_;
+  StateVector x_{};
+  double t_ = 0.0;
+  double dt_ = 0.0;
+  long evaluations_ = 0;
+  struct Stepper;
+  std::unique_ptr<Stepper> stepper_;
+};
+
+/// Integrator settings of the reference plant (passed to coop::ReferenceSimulator).
+struct ReferencePlantOptions {
+  double accuracy = 1e-10;
+  double constraint_tolerance = 1e-12;
+};
+
+/// True when coop_core was built with the Simbody reference.
+bool referencePlantAvailable();
+
+/// A plant of the given kind. Throws std::runtime_error for the reference when it is not built.
+std::unique_ptr<Plant> makePlant(PlantKind kind, const CooperativeModel& model,
+                                 const ReducedPlantOptions& reduced,
+                                 const ReferencePlantOptions& reference);
+
+}  // namespace coop::sim

@@ -1,0 +1,37 @@
+// Reads the closed-loop sections of a scenario file (issue 4): `controller`, `environment`,
+// `task`, `simulation` and `noise` (see fixtures/paper_peeling.yaml for every key, DESIGN
+// §5-7 for their meaning). Every key is required unless marked optional below; unknown keys
+// are refused.
+//
+//   controller:
+//     rate: 1000                          # [Hz]
+//     load_distribution: moore_penrose    # or weighted (then distribution_weights: N x 6
+//                                         # diagonal entries of W_i; optional otherwise)
+//     hic: {force_axes: [6 bools], mass: [6], damping: [6], stiffness: [6]}   # axes of {C}
+//   environment:
+//     surface: {position: [..], rpy_deg: [..]}     # {C} in {W} (Eq. 35)
+//     force_coefficient, torque_coefficient, normal_coefficient (optional, 0)
+//   task: {plunge_duration, depth, rpy_deg (optional), force, x_min, x_max, z_step}
+//   simulation:
+//     duration, output_rate, constraint_tolerance,
+//     initial_state: {position, orientation | rpy_deg, velocity, angular_velocity},
+//     reduced: {absolute_tolerance, relative_tolerance},
+//     reference: {accuracy, constraint_tolerance},
+//     acceptance: {settling_band, settling_time, overshoot, force_window, force_tolerance,
+//                  path_tolerance}
+//   noise: {enabled, seed, sample_time, sensor_power, disturbance_power}  # powers: 1 or 6 numbers
+#pragma once
+
+#include "coop/io/scenario.hpp"
+#include "coop/sim/simulation.hpp"
+
+namespace coop::sim {
+
+/// The closed-loop scenario of a loaded scenario file. Throws coop::io::InputError naming the
+/// file, the key and the reason.
+ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario);
+
+/// Convenience: loadScenario + readClosedLoopScenario.
+ClosedLoopScenario loadClosedLoopScenario(const std::string& path);
+
+}  // namespace coop::sim

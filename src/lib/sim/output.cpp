@@ -1,0 +1,348 @@
+#include "coop/sim/output.hpp"
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "coop/control/task.hpp"
+
+namespace coop::sim {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
+
+namespace {
+
+struct Column {
+  const char* name;
+  const char* unit;
+};
+
+// Column order of trajectory.csv (the figures refer to these by name).
+const std::vector<Column>& columns() {
+  static const std::vector<Column> c = {{"t", "s"},
+                                        {"tool_x", "m"},
+                                        {"tool_y", "m"},
+                                        {"tool_z", "m"},
+                                        {"tool_fx", "N"},
+                                        {"tool_fy", "N"},
+                                        {"tool_fz", "N"},
+                                        {"tool_tx", "N m"},
+                                        {"tool_ty", "N m"},
+                                        {"tool_tz", "N m"},
+                                        {"ref_fx", "N"},
+                                        {"ref_fy", "N"},
+                                        {"ref_fz", "N"},
+                                        {"meas_fx", "N"},
+                                        {"meas_fy", "N"},
+                                        {"meas_fz", "N"},
+                                        {"meas_tx", "N m"},
+                                        {"meas_ty", "N m"},
+                                        {"meas_tz", "N m"},
+                                        {"ref_y", "m"},
+                                        {"err_y", "m"},
+                                        {"tool_ex", "rad"},
+                                        {"tool_ey", "rad"},
+                                        {"tool_ez", "rad"},
+                                        {"object_x", "m"},
+                                        {"object_y", "m"},
+                                        {"object_z", "m"},
+                                        {"object_qw", "1"},
+                                        {"object_qx", "1"},
+                                        {"object_qy", "1"},
+                                        {"object_qz", "1"},
+                                        {"internal_cmd", "N|N m"},
+                                        {"internal_meas", "N|N m"},
+                                        {"constraint_err", "m|rad"},
+                                        {"phase", "-"},
+                                        {"leg", "-"}};
+  return c;
+}
+
+int columnIndex(const std::string& name) {  // 1-based, for gnuplot
+  const auto& c = columns();
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (name == c[i].name) return static_cast<int>(i) + 1;
+  throw std::logic_error("no column " + name);
+}
+
+void appendNumber(std::string& line, double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.12g", v == 0.0 ? 0.0 : v);  // no "-0"
+  line += buffer;
+}
+
+std::string formatNumber(double v) {
+  std::string s;
+  appendNumber(s, v);
+  return s;
+}
+
+}  // namespace
+
+void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scenario,
+                        const RunResult& r, const RunDescription& d) {
+  std::string text;
+  text.reserve(r.samples.size() * 420 + 2048);
+  text += "# coop simulate: scenario " + d.scenario_path + ", plant " + plantName(r.plant) +
+          ", seed " + std::to_string(r.seed) + ", noise " + (r.noise ? "on" : "off") +
+          "; control rate " + formatNumber(scenario.controller.rate) + " Hz, output rate " +
+          formatNumber(scenario.simulation.output_rate) + " Hz\n";
+  text +=
+      "# tool_f*/tool_t*: true h_e (the tool on the environment, world, about the tool point);"
+      " ref_f*: h_t^d; meas_*: the F/T sensor; tool_e*: tool orientation error in {C};"
+      " internal_*: |(I - G^+ G) h| of the commanded h_i^d and of the plant's grasp wrenches\n";
+  if (!r.complete) text += "# INCOMPLETE: " + r.failure + "\n";
+  text += "# units:";
+  for (std::size_t i = 0; i < columns().size(); ++i)
+    text += std::string(i ? "," : " ") + columns()[i].unit;
+  text += "\n";
+  for (std::size_t i = 0; i < columns().size(); ++i)
+    text += std::string(i ? "," : "") + columns()[i].name;
+  text += "\n";
+  std::string line;
+  for (const TrajectorySample& s : r.samples) {
+    line.clear();
+    auto add = [&line](double v) {
+      if (!line.empty()) line += ',';
+      appendNumber(line, v);
+    };
+    add(s.t);
+    for (int j = 0; j < 3; ++j) add(s.tool_position[j]);
+    for (int j = 0; j < 6; ++j) add(s.tool_wrench[j]);
+    for (int j = 0; j < 3; ++j) add(s.reference_wrench[j]);
+    for (int j = 0; j < 6; ++j) add(s.measured_wrench[j]);
+    add(s.reference_position.y());
+    add(s.tool_position.y() - s.reference_position.y());
+    for (int j = 0; j < 3; ++j) add(s.tool_orientation_error_C[j]);
+    for (int j = 0; j < 3; ++j) add(s.object.p[j]);
+    add(s.object.q.w());
+    add(s.object.q.x());
+    add(s.object.q.y());
+    add(s.object.q.z());
+    add(s.internal_commanded);
+    add(s.internal_measured);
+    add(s.constraint_error);
+    add(s.phase);
+    add(s.leg);
+    text += line;
+    text += '\n';
+  }
+  writeFileAtomically(path, text);
+}
+
+const std::vector<FigureSpec>& paperFigures() {
+  static const std::vector<FigureSpec> f = {
+      {7, "figure07.svg", "Position regulation in the Y direction (zoomed)"},
+      {8, "figure08.svg", "Position regulation error in the Y direction"},
+      {9, "figure09.svg", "Force tracking in the X direction"},
+      {10, "figure10.svg", "Force tracking error in the X direction"},
+      {11, "figure11.svg", "Force tracking in the Z direction"},
+      {12, "figure12.svg", "Force tracking error in the Z direction"},
+      {13, "figure13.svg", "Resulting movement in the X and Z directions"},
+      {14, "figure14.svg", "Resulting movement in the X-Z plane"}};
+  return f;
+}
+
+namespace {
+
+std::string col(const char* name) {
+  return "$" + std::to_string(columnIndex(name));
+}
+
+/// The plot command of one figure (data file `csv`).
+std::string plotCommands(int number, const std::string& csv, const ClosedLoopScenario& s) {
+  std::ostringstream p;
+  const std::string data = "'" + csv + "'";
+  switch (number) {
+    case 7: {
+      const double zoom = std::max(5.0, 2.0 * s.acceptance.settling_time + 1.0);
+      p << "set xlabel 't [s]'\nset ylabel 'y [m]'\nset key bottom right\n"
+        << "set xrange [" << s.simulation.start_time << ":" << s.simulation.start_time + zoom
+        << "]\nplot " << data << " using 1:(" << col("tool_y")
+        << ") with lines lw 2 title 'tool y_t', '' using 1:(" << col("ref_y")
+        << ") with lines dt 2 lw 2 title 'target y_t^d'\n";
+      break;
+    }
+    case 8:
+      p << "set xlabel 't [s]'\nset ylabel 'y_t - y_t^d [m]'\nplot " << data << " using 1:("
+        << col("err_y") << ") with lines lw 1.5 title 'position error'\n";
+      break;
+    case 9:
+    case 11: {
+      const char* f = number == 9 ? "tool_fx" : "tool_fz";
+      const char* r = number == 9 ? "ref_fx" : "ref_fz";
+      const char* axis = number == 9 ? "X" : "Z";
+      p << "set xlabel 't [s]'\nset ylabel 'force [N]'\nset key outside bottom center horizontal\n"
+        << "plot " << data << " using 1:(" << col(f) << ") with lines lw 1.5 title 'h_e (" << axis
+        << ")', '' using 1:(" << col(r) << ") with lines dt 2 lw 2 title 'h_t^d (" << axis
+        << ")'\n";
+      break;
+    }
+    case 10:
+    case 12: {
+      const char* f = number == 10 ? "tool_fx" : "tool_fz";
+      const char* r = number == 10 ? "ref_fx" : "ref_fz";
+      p << "set xlabel 't [s]'\nset ylabel 'h_e - h_t^d [N]'\nplot " << data << " using 1:("
+        << col(f) << " - " << col(r) << ") with lines lw 1.5 title 'force error'\n";
+      break;
+    }
+    case 13:
+      p << "set xlabel 't [s]'\nset ylabel 'position [m]'\nset key outside bottom center "
+           "horizontal\nplot "
+        << data << " using 1:(" << col("tool_x") << ") with lines lw 2 title 'x_t', '' using 1:("
+        << col("tool_z") << ") with lines lw 2 title 'z_t'\n";
+      break;
+    case 14:
+      p << "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset size ratio -1\nplot " << data << " using ("
+        << col("tool_x") << "):(" << col("tool_z") << ") with lines lw 2 title 'tool path'\n";
+      break;
+  }
+  return p.str();
+}
+
+}  // namespace
+
+std::vector<std::string> writeFigures(const std::string& directory, const std::string& csv_file,
+                                      const ClosedLoopScenario& scenario, const RunResult& r) {
+  std::ostringstream script;
+  script << "set datafile separator ','\nset encoding utf8\nset grid\n";
+  const std::string suffix = std::string(" (") + plantName(r.plant) + " plant, noise " +
+                             (r.noise ? "on" : "off") + (r.complete ? "" : ", INCOMPLETE") + ")";
+  std::vector<std::string> written;
+  for (const FigureSpec& f : paperFigures()) {
+    const std::string out = (fs::path(directory) / f.file).string();
+    script << "reset\nset datafile separator ','\nset grid\n"
+           << "set terminal svg size 900,540 font 'sans,13' background '#ffffff'\n"
+           << "set output '" << out << ".tmp'\n"
+           << "set title \"Figure " << f.number << ". " << f.caption << suffix << "\"\n"
+           << plotCommands(f.number, (fs::path(directory) / csv_file).string(), scenario)
+           << "unset output\n";
+    written.push_back(out);
+  }
+  // gnuplot's messages go to a log beside the figures, shown only when it fails.
+  const std::string log = (fs::path(directory) / "gnuplot.log.tmp").string();
+  FILE* gp = popen(("gnuplot > '" + log + "' 2>&1").c_str(), "w");
+  if (!gp) throw std::runtime_error("cannot run gnuplot");
+  const std::string text = script.str();
+  std::fwrite(text.data(), 1, text.size(), gp);
+  const int status = pclose(gp);
+  std::string messages;
+  {
+    std::ifstream in(log);
+    std::getline(in, messages, '\0');
+  }
+  for (char& c : messages)
+    if (c == '\n' || c == '\r') c = ' ';
+  std::error_code ignored;
+  fs::remove(log, ignored);
+  if (status != 0)
+    throw std::runtime_error("gnuplot failed (exit status " +
+                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) +
+                             (messages.empty() ? std::string("; is gnuplot installed?")
+                                               : "): " + messages.substr(0, 400)) +
+                             (messages.empty() ? ")" : ""));
+  std::vector<std::string> files;
+  for (const std::string& out : written) {
+    std::error_code ec;
+    fs::rename(out + ".tmp", out, ec);
+    if (ec) throw std::runtime_error("gnuplot did not write " + out);
+    files.push_back(fs::path(out).filename().string());
+  }
+  return files;
+}
+
+nlohmann::ordered_json summaryJson(const ClosedLoopScenario& s, const RunResult& r,
+                                   const RunDescription& d, const std::vector<std::string>& files,
+                                   const std::string& figure_error) {
+  using nlohmann::ordered_json;
+  const RunMetrics& m = r.metrics;
+  ordered_json j;
+  j["scenario"] = d.scenario_path;
+  j["plant"] = plantName(r.plant);
+  j["seed"] = r.seed;
+  j["noise"] = r.noise;
+  j["complete"] = r.complete;
+  j["failure"] = r.complete ? ordered_json(nullptr) : ordered_json(r.failure);
+  j["duration_s"] = r.duration;
+  j["end_time_s"] = r.end_time;
+  j["control_rate_hz"] = s.controller.rate;
+  j["output_rate_hz"] = s.simulation.output_rate;
+  j["control_steps"] = m.control_steps;
+  const double y_target =
+      (s.controller.constraint_frame.p + s.controller.constraint_frame.q * Vec3(0, s.task.depth, 0))
+          .y();
+  j["y_regulation"] = {
+      {"target_y_m", y_target},
+      {"depth_step_m", m.depth_step},
+      {"band_fraction", s.acceptance.settling_band},
+      {"settling_time_s",
+       m.y_settling_time >= 0.0 ? ordered_json(m.y_settling_time) : ordered_json(nullptr)},
+      {"overshoot_percent", 100.0 * m.y_overshoot},
+      {"max_error_after_settling_m", m.y_max_error_after_settling}};
+  ordered_json legs = ordered_json::array();
+  for (const LegMetrics& l : m.legs)
+    legs.push_back(
+        {{"leg", l.index},
+         {"phase", l.phase},
+         {"start_s", l.start},
+         {"end_s", l.end},
+         {"ref_fx_N", l.reference_x},
+         {"ref_fz_N", l.reference_z},
+         {"judged_steps", l.samples},
+         {"max_error_fx_N", l.max_error_x},
+         {"max_error_fz_N", l.max_error_z},
+         {"rms_error_fx_N", l.rms_error_x},
+         {"rms_error_fz_N", l.rms_error_z},
+         {"max_error_percent_of_F", 100.0 * std::max(l.max_error_x, l.max_error_z) / s.task.force},
+         {"mean_z_m", l.z_mean}});
+  j["force_tracking"] = {{"judged_from_s_after_switch", s.acceptance.force_window}, {"legs", legs}};
+  ordered_json pass_z = ordered_json::array();
+  for (const LegMetrics& l : m.legs)
+    if (l.phase == "-x" || l.phase == "+x") pass_z.push_back(l.z_mean);
+  j["path"] = {{"frame", "C"},       {"x_min_m", m.x_min}, {"x_max_m", m.x_max},
+               {"z_min_m", m.z_min}, {"z_max_m", m.z_max}, {"x_pass_mean_z_m", pass_z}};
+  j["rms"] = {{"y_error_m", m.rms_y_error},
+              {"force_error_x_N", m.rms_force_error_x},
+              {"force_error_z_N", m.rms_force_error_z},
+              {"orientation_error_rad", m.rms_orientation_error}};
+  j["internal_wrench"] = {{"max_commanded", m.max_internal_commanded},
+                          {"max_measured", m.max_internal_measured}};
+  j["max_constraint_error"] = m.max_constraint_error;
+  ordered_json checks = ordered_json::array();
+  bool all = true;
+  for (const AcceptanceCheck& c : acceptanceChecks(s, r)) {
+    checks.push_back({{"name", c.name},
+                      {"value", c.value},
+                      {"limit", c.limit},
+                      {"pass", c.pass},
+                      {"what", c.description}});
+    all = all && c.pass;
+  }
+  j["acceptance"] = {{"applies", !r.noise}, {"passed", all && r.complete}, {"checks", checks}};
+  j["files"] = files;
+  if (!figure_error.empty()) j["figure_error"] = figure_error;
+  j["wall_time_s"] = r.wall_seconds;
+  j["real_time_factor"] =
+      r.wall_seconds > 0.0 ? (r.end_time - s.simulation.start_time) / r.wall_seconds : 0.0;
+  return j;
+}
+
+}  // namespace coop::sim

@@ -1,0 +1,151 @@
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "coop/sim/plant.hpp"
+
+namespace coop::sim {
+
+namespace odeint = boost::numeric::odeint;
+
+const char* plantName(PlantKind kind) {
+  return kind == PlantKind::Reduced ? "reduced" : "reference";
+}
+
+struct ReducedPlant::Stepper {
+  using Dopri5 = odeint::runge_kutta_dopri5<StateVector>;
+  using Controlled = odeint::controlled_runge_kutta<Dopri5>;
+  explicit Stepper(const ReducedPlantOptions& o)
+      : controlled(odeint::make_controlled(o.absolute_tolerance, o.relative_tolerance, Dopri5())) {}
+  Controlled controlled;
+};
+
+ReducedPlant::ReducedPlant(const CooperativeModel& model, const ReducedPlantOptions& options)
+    : model_(model),
+      options_(options),
+      data_(model_),
+      input_(model_.numArms()),
+      stepper_(std::make_unique<Stepper>(options)) {
+  if (!(options.absolute_tolerance > 0.0) || !(options.relative_tolerance > 0.0))
+    throw std::invalid_argument("simulation.tolerance: must be positive");
+  if (!(options.initial_step > 0.0))
+    throw std::invalid_argument("reduced plant initial step: must be positive");
+}
+
+ReducedPlant::~ReducedPlant() = default;
+
+void ReducedPlant::setInputFunction(InputFunction inputs) {
+  inputs_ = std::move(inputs);
+}
+
+namespace {
+
+ObjectState unpack(const ReducedPlant::StateVector& x) {
+  ObjectState s;
+  s.pose.p = Vec3(x[0], x[1], x[2]);
+  s.pose.q = Quat(x[3], x[4], x[5], x[6]).normalized();
+  for (int j = 0; j < 6; ++j) s.twist[j] = x[7 + j];
+  return s;
+}
+
+}  // namespace
+
+void ReducedPlant::initialize(double t0, const ObjectState& state) {
+  if (!inputs_) throw std::logic_error("ReducedPlant::initialize: no input function");
+  if (!state.pose.p.allFinite() || !state.twist.allFinite() || !state.pose.q.coeffs().allFinite())
+    throw std::invalid_argument("initial state: not finite");
+  const Quat q = state.pose.q.normalized();
+  x_ = {state.pose.p.x(),
+        state.pose.p.y(),
+        state.pose.p.z(),
+        q.w(),
+        q.x(),
+        q.y(),
+        q.z(),
+        state.twist[0],
+        state.twist[1],
+        state.twist[2],
+        state.twist[3],
+        state.twist[4],
+        state.twist[5]};
+  t_ = t0;
+  dt_ = options_.initial_step;
+  evaluations_ = 0;
+  stepper_->controlled.reset();
+}
+
+// State derivative: [v; qdot; a; alpha] with qdot = 1/2 [0; w] (x) q and [a; alpha] of Eq. 13.
+void ReducedPlant::derivative(const StateVector& x, StateVector& dxdt, double t) {
+  ++evaluations_;
+  const ObjectState s = unpack(x);
+  inputs_(t, s, input_);
+  const Vec6& acc = forwardDynamics(model_, data_, s, input_);
+  const double qw = x[3], qx = x[4], qy = x[5], qz = x[6];
+  const double wx = x[10], wy = x[11], wz = x[12];
+  dxdt[0] = x[7];
+  dxdt[1] = x[8];
+  dxdt[2] = x[9];
+  dxdt[3] = 0.5 * (-wx * qx - wy * qy - wz * qz);
+  dxdt[4] = 0.5 * (wx * qw + wy * qz - wz * qy);
+  dxdt[5] = 0.5 * (-wx * qz + wy * qw + wz * qx);
+  dxdt[6] = 0.5 * (wx * qy - wy * qx + wz * qw);
+  for (int j = 0; j < 6; ++j) dxdt[7 + j] = acc[j];
+}
+
+void ReducedPlant::advanceTo(double t_end) {
+  if (t_end < t_) throw std::logic_error("ReducedPlant::advanceTo: time goes backwards");
+  if (t_end == t_) return;
+  // The inputs may have jumped at t_: the FSAL derivative is re-evaluated.
+  stepper_->controlled.reset();
+  auto system = [this](const StateVector& x, StateVector& dxdt, double t) {
+    derivative(x, dxdt, t);
+  };
+  double t = t_;
+  double dt = dt_;
+  int rejected_in_a_row = 0;
+  while (t < t_end) {
+    const double remaining = t_end - t;
+    const bool last = dt >= remaining * (1.0 - 1e-12);
+    double trial = last ? remaining : dt;
+    const odeint::controlled_step_result result =
+        stepper_->controlled.try_step(system, x_, t, trial);
+    if (result == odeint::success) {
+      rejected_in_a_row = 0;
+      if (last) {
+        t = t_end;
+        dt = std::max(dt, trial);  // a clipped last step must not shrink the next period's
+      } else {
+        dt = trial;
+      }
+    } else {
+      dt = trial;
+      if (++rejected_in_a_row > 200 || !(dt > 1e-14))
+        throw std::runtime_error("reduced plant: step size underflow at t = " + std::to_string(t) +
+                                 " s");
+    }
+  }
+  // Keep the quaternion unit.
+  const double n = std::sqrt(x_[3] * x_[3] + x_[4] * x_[4] + x_[5] * x_[5] + x_[6] * x_[6]);
+  for (int j = 3; j < 7; ++j) x_[j] /= n;
+  for (double v : x_)
+    if (!std::isfinite(v))
+      throw std::runtime_error("reduced plant: non-finite state at t = " + std::to_string(t_end) +
+                               " s");
+  t_ = t_end;
+  dt_ = dt;
+}
+
+ObjectState ReducedPlant::objectState() const {
+  return unpack(x_);
+}
+
+void ReducedPlant::graspWrenches(std::vector<Vec6>& h) {
+  const ObjectState s = unpack(x_);
+  inputs_(t_, s, input_);
+  forwardDynamics(model_, data_, s, input_);
+  h.resize(model_.arms.size());
+  for (std::size_t i = 0; i < h.size(); ++i) h[i] = data_.arms[i].grasp_wrench;
+}
+
+}  // namespace coop::sim

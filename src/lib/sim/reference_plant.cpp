@@ -1,0 +1,73 @@
+// The Simbody reference as a plant, when coop_core is built with coop_reference (its include
+// directory is then on the path).
+#include <stdexcept>
+
+#include "coop/sim/plant.hpp"
+
+#if __has_include("coop/reference/reference_simulator.hpp")
+#include "coop/reference/reference_simulator.hpp"
+#define COOP_SIM_HAVE_REFERENCE 1
+#endif
+
+namespace coop::sim {
+
+#ifdef COOP_SIM_HAVE_REFERENCE
+
+namespace {
+
+class ReferencePlant final : public Plant {
+ public:
+  ReferencePlant(const CooperativeModel& model, const ReferencePlantOptions& options)
+      : simulator_(model, makeOptions(options)) {}
+
+  PlantKind kind() const override { return PlantKind::Reference; }
+  void setInputFunction(InputFunction inputs) override {
+    simulator_.setInputFunction(std::move(inputs));
+  }
+  void initialize(double t0, const ObjectState& state) override {
+    simulator_.initialize(t0, state);
+  }
+  void advanceTo(double t) override { simulator_.advanceTo(t); }
+  double time() const override { return simulator_.getTime(); }
+  ObjectState objectState() const override { return simulator_.getObjectState(); }
+  double constraintError() const override { return simulator_.getConstraintError(); }
+  void graspWrenches(std::vector<Vec6>& h) override { h = simulator_.evaluate().grasp_wrenches; }
+
+ private:
+  static ReferenceIntegratorOptions makeOptions(const ReferencePlantOptions& o) {
+    ReferenceIntegratorOptions r;
+    r.accuracy = o.accuracy;
+    r.constraint_tolerance = o.constraint_tolerance;
+    return r;
+  }
+  ReferenceSimulator simulator_;
+};
+
+}  // namespace
+
+bool referencePlantAvailable() {
+  return true;
+}
+
+#else
+
+bool referencePlantAvailable() {
+  return false;
+}
+
+#endif
+
+std::unique_ptr<Plant> makePlant(PlantKind kind, const CooperativeModel& model,
+                                 const ReducedPlantOptions& reduced,
+                                 const ReferencePlantOptions& reference) {
+  if (kind == PlantKind::Reduced) return std::make_unique<ReducedPlant>(model, reduced);
+#ifdef COOP_SIM_HAVE_REFERENCE
+  return std::make_unique<ReferencePlant>(model, reference);
+#else
+  (void)reference;
+  throw std::runtime_error(
+      "the reference plant is not available: coop was built without the Simbody reference");
+#endif
+}
+
+}  // namespace coop::sim

@@ -1,0 +1,141 @@
+// The framework of `coop verify` (issue 5): a check is a named function that compares one
+// thing with another over a number of samples and returns a CheckResult (tolerance, worst
+// measured error, pass/fail, extra rows, figure data and printed-equation adjudications).
+// Checks live in a CheckRegistry; runChecks runs them in order with a progress line and
+// collects the results with the run's metadata for the report writers (report.hpp).
+//
+// The same check functions are asserted by the Catch2 suite verify_tests, so the report and
+// the suite cannot disagree.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "reference_results.hpp"  // PrintedEquationResult, shared with the reference suites
+
+namespace coop::verification {
+
+/// One curve (or one histogram) of a figure.
+struct FigureSeries {
+  std::string label;
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+/// Figure data; the report renders it with gnuplot to SVG.
+struct Figure {
+  enum class Kind { Lines, Points, Histogram };
+  std::string id;  ///< file-name safe, unique within a report
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  Kind kind = Kind::Lines;
+  bool log_y = false;  ///< logarithmic y axis (only positive values are drawn)
+  std::vector<FigureSeries> series;
+  std::string caption;
+};
+
+/// Histogram of one or more groups of values (log10 of each value when `log10_values`, for
+/// error distributions; exact zeros count as 1e-18): one series per group, bin centres and
+/// counts, `bins` equal bins shared by all groups between the extreme values.
+Figure histogramFigure(const std::string& id, const std::string& title, const std::string& x_label,
+                       const std::vector<std::pair<std::string, std::vector<double>>>& groups,
+                       bool log10_values, int bins = 30);
+
+/// Keeps at most `max_points` evenly spaced samples of a series (first and last kept).
+FigureSeries thinned(const FigureSeries& series, std::size_t max_points = 1500);
+
+/// One extra row of a check's table: a quantity and its value (as text, units included).
+struct ResultRow {
+  std::string quantity;
+  std::string value;
+};
+
+/// The outcome of one check.
+struct CheckResult {
+  std::string name;      ///< short identifier, e.g. "reduced_vs_newton_euler"
+  std::string title;     ///< one line for humans
+  std::string compared;  ///< what was compared with what
+  std::string metric;    ///< what the error measures
+  double tolerance = 0.0;
+  double worst_error = 0.0;  ///< the largest measured error (same metric as the tolerance)
+  std::string worst_at;      ///< where the worst error occurred
+  long samples = 0;
+  bool passed = false;
+  double seconds = 0.0;  ///< wall time, set by the runner
+  std::vector<ResultRow> rows;
+  std::vector<Figure> figures;
+  std::vector<PrintedEquationResult> printed_equations;
+  std::vector<std::string> notes;
+
+  /// passed = (worst_error <= tolerance) and worst_error is finite.
+  void judge();
+  void addRow(const std::string& quantity, const std::string& value) {
+    rows.push_back({quantity, value});
+  }
+};
+
+/// Settings every check receives.
+struct CheckContext {
+  bool quick = false;      ///< reduced sample sizes (the CTest run)
+  std::uint64_t seed = 1;  ///< base seed; each check derives its own stream from it
+  /// Deterministic seed for the check named `name` (independent of the order checks run in).
+  std::uint64_t seedFor(const std::string& name) const;
+};
+
+struct Check {
+  std::string name;
+  std::string title;
+  std::function<CheckResult(const CheckContext&)> run;
+};
+
+/// An ordered list of checks.
+class CheckRegistry {
+ public:
+  void add(Check check);
+  const std::vector<Check>& checks() const { return checks_; }
+  /// Only the checks whose names contain one of `filters` (all when `filters` is empty).
+  CheckRegistry filtered(const std::vector<std::string>& filters) const;
+
+ private:
+  std::vector<Check> checks_;
+};
+
+/// The registry `coop verify` runs: every check of checks.hpp, in report order.
+CheckRegistry builtinChecks();
+
+/// Facts about the run, for the report's summary.
+struct RunMetadata {
+  std::string date_utc;
+  std::string machine;    ///< uname: system, release, architecture, host
+  std::string cpu_model;  ///< /proc/cpuinfo "model name", and the number of CPUs
+  std::string build_type;
+  std::string git_revision;
+  std::string command;
+  std::uint64_t seed = 0;
+  bool quick = false;
+  double seconds = 0.0;
+};
+
+/// Date, machine, CPU, build type (compile time), git revision (run time, else compile time,
+/// else "unknown").
+RunMetadata collectRunMetadata(const CheckContext& context, const std::string& command);
+
+struct VerificationRun {
+  RunMetadata metadata;
+  std::vector<CheckResult> results;
+  /// Printed-equation records read from other suites' JSON files (source: the file).
+  std::vector<std::pair<std::string, PrintedEquationResult>> external_printed_equations;
+
+  bool allPassed() const;
+  std::vector<std::string> failedChecks() const;
+};
+
+/// Runs every check of `registry`. A check that throws becomes a failed result whose note is
+/// the exception's message. Shows "[k/n] name" on stderr when stderr is a terminal.
+std::vector<CheckResult> runChecks(const CheckRegistry& registry, const CheckContext& context);
+
+}  // namespace coop::verification

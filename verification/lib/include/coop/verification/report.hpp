@@ -1,0 +1,39 @@
+// Writers of the verification report: report.md and report.html (self-contained: CSS inline,
+// every figure inline as SVG rendered by gnuplot, opens offline), and the reader of the
+// printed-equation records other suites write (reference_results.hpp).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "coop/verification/check.hpp"
+
+namespace coop::verification {
+
+/// Reads every *.json in `directory` that holds a printed-equation record (keys equation,
+/// spot, printed_form, holding_form, printed_error, holding_error, samples, metric); returns
+/// (file name, record) pairs sorted by file name. A missing directory gives an empty list;
+/// files without those keys are skipped.
+std::vector<std::pair<std::string, PrintedEquationResult>> loadPrintedEquationRecords(
+    const std::string& directory);
+
+/// Renders a figure with gnuplot (`set terminal svg`) from data files in `work_directory`;
+/// returns the <svg> element. Throws std::runtime_error when gnuplot fails.
+std::string renderFigureSvg(const Figure& figure, const std::string& work_directory);
+
+/// Writes `text` to `path` through a temporary name and a rename.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+/// The report as Markdown (figures referenced as figures/<id>.svg) and as HTML (figures
+/// inline). `svgs` maps figure ids to their rendered SVG (missing ids: a note instead).
+std::string markdownReport(const VerificationRun& run,
+                           const std::vector<std::pair<std::string, std::string>>& svgs);
+std::string htmlReport(const VerificationRun& run,
+                       const std::vector<std::pair<std::string, std::string>>& svgs);
+
+/// Renders every figure, then writes <dir>/report.md, <dir>/report.html and
+/// <dir>/figures/<id>.svg (each through a temporary name). Creates `out_directory`.
+void writeReports(const VerificationRun& run, const std::string& out_directory);
+
+}  // namespace coop::verification

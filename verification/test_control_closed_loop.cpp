@@ -1,0 +1,238 @@
+// The closed loop on the paper's scenario (fixtures/paper_peeling.yaml): the acceptance
+// claims of DESIGN §7 on the first 30 s of the reduced plant (noise off), the reduced and the
+// reference plants against each other over a few seconds, determinism with noise, and the
+// plunge against the closed-form critically damped response.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "coop/control/environment.hpp"
+#include "coop/sim/scenario_sections.hpp"
+
+using namespace coop;
+using namespace coop::sim;
+
+namespace {
+
+/// The repository root from this file's path (CMake compiles it by absolute path).
+std::string sourceRoot() {
+  const std::string file = __FILE__;
+  return file.substr(0, file.rfind("/verification/"));
+}
+
+const ClosedLoopScenario& paperScenario() {
+  static const ClosedLoopScenario s =
+      loadClosedLoopScenario(sourceRoot() + "/fixtures/paper_peeling.yaml");
+  return s;
+}
+
+struct Recorded {
+  RunResult result;
+  std::vector<TrajectorySample> steps;
+};
+
+Recorded run(PlantKind kind, double duration, bool noise, std::uint64_t seed = 1) {
+  const ClosedLoopScenario& s = paperScenario();
+  auto plant = makePlant(kind, s.model, s.simulation.reduced, s.simulation.reference);
+  Recorded r;
+  RunOptions o;
+  o.duration = duration;
+  o.noise = noise;
+  o.seed = seed;
+  o.on_step = [&r](const TrajectorySample& row) { r.steps.push_back(row); };
+  r.result = runClosedLoop(s, *plant, o);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("Closed loop, reduced plant, 30 s, noise off: DESIGN §7 claims", "[control][sim]") {
+  const Recorded r = run(PlantKind::Reduced, 30.0, false);
+  REQUIRE(r.result.complete);
+  const RunMetrics& m = r.result.metrics;
+  const ClosedLoopScenario& s = paperScenario();
+  // Fig. 7-8: Y in the 2 % band within 1.5 s, overshoot <= 0.5 %.
+  CHECK(m.y_settling_time >= 0.0);
+  CHECK(m.y_settling_time <= s.acceptance.settling_time);
+  CHECK(m.y_overshoot <= s.acceptance.overshoot);
+  // Fig. 9-12: from 1 s after each switch, |h_e - h_t^d| < 2 % of |F| on X and Z.
+  REQUIRE(m.legs.size() >= 4);  // plunge, -X, -Z, +X (cut at 30 s)
+  for (const LegMetrics& leg : m.legs) {
+    INFO("leg " << leg.index << " " << leg.phase << " from " << leg.start << " s");
+    CHECK(leg.samples > 0);
+    CHECK(leg.max_error_x < s.acceptance.force_tolerance * s.task.force);
+    CHECK(leg.max_error_z < s.acceptance.force_tolerance * s.task.force);
+  }
+  // Fig. 13-14: -X to x_min, then a 0.2 m step down, then back along +X.
+  CHECK(m.legs[1].phase == "-x");
+  CHECK(m.legs[2].phase == "-z");
+  CHECK(m.legs[3].phase == "+x");
+  CHECK(m.x_min == Approx(s.task.x_min).margin(s.acceptance.path_tolerance));
+  CHECK(m.legs[1].z_mean - m.legs[3].z_mean ==
+        Approx(s.task.z_step).margin(s.acceptance.path_tolerance));
+  // Steady tool speed F / (A_f d_m) = 0.1 m/s on the -X leg: 2 m in about 20 s.
+  CHECK(m.legs[1].end - m.legs[1].start == Approx(2.0 / 0.1).epsilon(0.01));
+  // The commanded wrenches carry no internal wrench (Eq. 23).
+  CHECK(m.max_internal_commanded < 1e-9);
+}
+
+TEST_CASE("Closed loop: the plunge is the critically damped HIC response", "[control][sim]") {
+  // y(t) = y0 + d (1 - (1 + w t) e^{-w t}), w = sqrt(K/M) = 4: the perfect-model loop follows
+  // Eq. 4 up to the zero-order hold (1 ms).
+  const Recorded r = run(PlantKind::Reduced, 2.0, false);
+  REQUIRE(r.result.complete);
+  double worst = 0.0;
+  for (const TrajectorySample& row : r.steps) {
+    const double t = row.t;
+    const double y = 2.0 + 0.01 * (1.0 - (1.0 + 4.0 * t) * std::exp(-4.0 * t));
+    worst = std::max(worst, std::abs(row.tool_position.y() - y));
+  }
+  INFO("max |y - y_closed_form| = " << worst << " m");
+  CHECK(worst < 2e-5);  // 0.2 % of the 1 cm step
+  // It is not vacuous: an other damping would differ by far more.
+  double other = 0.0;
+  for (const TrajectorySample& row : r.steps) {
+    const double t = row.t;
+    const double y_underdamped =
+        2.0 +
+        0.01 * (1.0 - std::exp(-2.0 * t) * (std::cos(std::sqrt(12.0) * t) +
+                                            2.0 / std::sqrt(12.0) * std::sin(std::sqrt(12.0) * t)));
+    other = std::max(other, std::abs(row.tool_position.y() - y_underdamped));
+  }
+  CHECK(other > 1e-3);
+}
+
+TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control][sim][reference]") {
+  if (!referencePlantAvailable()) {
+    WARN("coop_core built without the Simbody reference; skipped");
+    return;
+  }
+  const Recorded a = run(PlantKind::Reduced, 3.0, false);
+  const Recorded b = run(PlantKind::Reference, 3.0, false);
+  REQUIRE(a.result.complete);
+  REQUIRE(b.result.complete);
+  REQUIRE(a.steps.size() == b.steps.size());
+  double dp = 0.0, df = 0.0;
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
+    df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
+  }
+  INFO("max tool position difference " << dp << " m, max h_e difference " << df << " N");
+  CHECK(dp < 1e-6);
+  CHECK(df < 1e-4);
+  // The raster started (a force leg is in the comparison), and the welds held.
+  CHECK(a.steps.back().tool_position.x() < -0.05);
+  CHECK(b.result.metrics.max_constraint_error < 1e-9);
+
+  // With noise: the held sensor noise and object disturbance reach both plants alike.
+  const Recorded an = run(PlantKind::Reduced, 1.0, true, 3);
+  const Recorded bn = run(PlantKind::Reference, 1.0, true, 3);
+  REQUIRE(an.steps.size() == bn.steps.size());
+  double dpn = 0.0;
+  for (std::size_t k = 0; k < an.steps.size(); ++k)
+    dpn = std::max(dpn,
+                   (an.steps[k].tool_position - bn.steps[k].tool_position).cwiseAbs().maxCoeff());
+  INFO("with noise: max tool position difference " << dpn << " m");
+  CHECK(dpn < 1e-6);
+  CHECK((an.steps.back().tool_position - a.steps[1000].tool_position).norm() > 1e-4);
+}
+
+TEST_CASE("Closed loop with noise: same seed, same trajectory; other seed, other one",
+          "[control][sim][noise]") {
+  const Recorded a = run(PlantKind::Reduced, 1.0, true, 5);
+  const Recorded b = run(PlantKind::Reduced, 1.0, true, 5);
+  const Recorded c = run(PlantKind::Reduced, 1.0, true, 6);
+  REQUIRE(a.steps.size() == b.steps.size());
+  bool identical = true;
+  for (std::size_t k = 0; k < a.steps.size(); ++k)
+    identical = identical && a.steps[k].tool_position == b.steps[k].tool_position &&
+                a.steps[k].measured_wrench == b.steps[k].measured_wrench;
+  CHECK(identical);
+  CHECK((a.steps.back().tool_position - c.steps.back().tool_position).norm() > 1e-6);
+  // The sensor noise is on: measured and true h_e differ.
+  CHECK((a.steps[10].measured_wrench - a.steps[10].tool_wrench).norm() > 0.0);
+}
+
+// Hidden (not in CTest: the reference takes minutes): the whole 200 s scenario on both plants.
+// Run with `control_tests "[long]"`.
+TEST_CASE("Closed loop: reduced and reference plants agree over the 200 s scenario",
+          "[.][long][control][sim][reference]") {
+  if (!referencePlantAvailable()) {
+    WARN("coop_core built without the Simbody reference; skipped");
+    return;
+  }
+  const double duration = paperScenario().simulation.duration;
+  const Recorded a = run(PlantKind::Reduced, duration, false);
+  const Recorded b = run(PlantKind::Reference, duration, false);
+  REQUIRE(a.result.complete);
+  REQUIRE(b.result.complete);
+  REQUIRE(a.steps.size() == b.steps.size());
+  double dp = 0.0, df = 0.0;
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
+    df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
+  }
+  WARN("200 s: max tool position difference "
+       << dp << " m, max h_e difference " << df << " N; wall " << a.result.wall_seconds
+       << " s (reduced), " << b.result.wall_seconds << " s (reference)");
+  CHECK(dp < 1e-6);
+  CHECK(df < 1e-4);
+}
+
+namespace {
+
+/// Max |x_o - x_o^t| (position + orientation angle) over the plunge and over [0, T] when the
+/// controller runs at `rate` on the reduced plant (noise off).
+std::pair<double, double> targetDeviation(double rate, double T) {
+  ClosedLoopScenario s = paperScenario();
+  s.controller.rate = rate;
+  control::CentralizedController controller(s.model, s.controller);
+  ReducedPlant plant(s.model, s.simulation.reduced);
+  plant.setInputFunction([&](double t, const ObjectState& state, CooperativeInput& in) {
+    controller.fillInput(t, in);
+    const Motion tool =
+        rigidGraspMotion(Motion{state.pose, state.twist, Vec6::Zero()}, s.model.object.tool);
+    in.tool_wrench = control::peelingToolWrench(s.environment, tool.pose, tool.twist);
+  });
+  ObjectState state = s.simulation.initial_state;
+  const Motion tool0 =
+      rigidGraspMotion(Motion{state.pose, state.twist, Vec6::Zero()}, s.model.object.tool);
+  control::RasterTaskSupervisor supervisor(
+      s.task, control::motionInFrame(s.controller.constraint_frame, tool0).pose);
+  const double dt = controller.period();
+  double worst = 0.0, worst_plunge = 0.0;
+  const long steps = std::lround(T / dt);
+  for (long k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    if (k > 0) state = plant.objectState();
+    const Motion tool =
+        rigidGraspMotion(Motion{state.pose, state.twist, Vec6::Zero()}, s.model.object.tool);
+    const Vec6 h_e = control::peelingToolWrench(s.environment, tool.pose, tool.twist);
+    supervisor.update(t, control::motionInFrame(s.controller.constraint_frame, tool).pose.p);
+    const control::ControllerOutput& out = controller.step(t, state, h_e, supervisor.reference());
+    const double e = (state.pose.p - out.object_target.pose.p).norm() +
+                     state.pose.q.angularDistance(out.object_target.pose.q);
+    worst = std::max(worst, e);
+    if (t < s.task.plunge_duration) worst_plunge = std::max(worst_plunge, e);
+    if (k == 0) plant.initialize(t, state);
+    plant.advanceTo((k + 1) * dt);
+  }
+  return {worst_plunge, worst};
+}
+
+}  // namespace
+
+TEST_CASE("Closed loop: with a perfect model and no noise the object follows the target",
+          "[control][sim]") {
+  // DESIGN §5: the plant realizes xdd_o^t, so the object stays on the target state the
+  // controller integrates. Exact while there is no contact force (the plunge); once the tool
+  // cuts, the sensed h_e is held for a period while the true one changes with the tool's
+  // speed, and the deviation this leaves is first order in the control period.
+  const auto [plunge_1k, worst_1k] = targetDeviation(1000.0, 3.0);
+  const auto [plunge_4k, worst_4k] = targetDeviation(4000.0, 3.0);
+  INFO("max |x_o - x_o^t|: plunge " << plunge_1k << ", 3 s " << worst_1k << " at 1 kHz; plunge "
+                                    << plunge_4k << ", 3 s " << worst_4k << " at 4 kHz");
+  CHECK(plunge_1k < 1e-9);
+  CHECK(plunge_4k < 1e-9);
+  CHECK(worst_1k < 1e-3);
+  CHECK(worst_4k < 0.5 * worst_1k);
+}

@@ -1,0 +1,92 @@
+// Reading the closed-loop sections of a scenario (controller, environment, task, simulation,
+// noise): the paper's values, and refusals that name the file and the key (DESIGN §9).
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "coop/io/input_error.hpp"
+#include "coop/sim/scenario_sections.hpp"
+
+using namespace coop;
+using namespace coop::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fixtureText() {
+  const std::string file = __FILE__;
+  std::ifstream in(file.substr(0, file.rfind("/verification/")) + "/fixtures/paper_peeling.yaml");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The fixture with `from` replaced by `to` (which must occur), written to a temporary file.
+std::string variant(const std::string& from, const std::string& to) {
+  std::string text = fixtureText();
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const fs::path p = fs::temp_directory_path() / "coop_control_scenario_variant.yaml";
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+}  // namespace
+
+TEST_CASE("Closed-loop sections of the paper's scenario", "[control][scenario]") {
+  const std::string file = __FILE__;
+  const ClosedLoopScenario s = loadClosedLoopScenario(file.substr(0, file.rfind("/verification/")) +
+                                                      "/fixtures/paper_peeling.yaml");
+  CHECK(s.controller.rate == 1000.0);
+  CHECK(s.controller.hic.force_axis[0]);
+  CHECK_FALSE(s.controller.hic.force_axis[1]);
+  CHECK(s.controller.hic.force_axis[2]);
+  CHECK(s.controller.hic.damping[1] == 8.0);
+  CHECK(s.controller.hic.stiffness[3] == 400.0);
+  CHECK((s.controller.constraint_frame.p - Vec3(0, 2, 0)).norm() == 0.0);
+  CHECK((s.environment.surface.p - s.controller.constraint_frame.p).norm() == 0.0);
+  CHECK(s.environment.force_coefficient == 2.0e4);
+  CHECK(s.environment.torque_coefficient == 2.0e3);
+  CHECK(s.task.depth == 0.01);
+  CHECK(s.task.force == 20.0);
+  CHECK(s.simulation.duration == 200.0);
+  CHECK(s.simulation.output_rate == 100.0);
+  CHECK((s.simulation.initial_state.pose.p - Vec3(2, -2, -2)).norm() == 0.0);
+  CHECK(s.noise.sample_time == 0.1);
+  CHECK(s.noise.sensor_power[5] == 0.2);
+  CHECK(s.noise.disturbance_power[0] == 1.0);
+  CHECK(s.acceptance.settling_time == 1.5);
+  // The tool starts on the surface at (0, 2, 0) (DESIGN §7).
+  const Pose tool = composePose(s.simulation.initial_state.pose, s.model.object.tool);
+  CHECK((tool.p - Vec3(0, 2, 0)).norm() < 1e-12);
+}
+
+TEST_CASE("Bad closed-loop sections are refused naming the key", "[control][scenario]") {
+  auto refused = [](const std::string& path, const std::string& key) {
+    try {
+      loadClosedLoopScenario(path);
+    } catch (const io::InputError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(key) != std::string::npos);
+      return true;
+    }
+    return false;
+  };
+  CHECK(refused(variant("  rate: 1000 ", "  rate: -5 "), "controller.rate"));
+  CHECK(refused(variant("    mass: [1, 1, 1, 1, 1, 1]", "    mass: [1, 1, 0, 1, 1, 1]"),
+                "controller.hic.mass[2]"));
+  CHECK(refused(variant("    damping: [0, 8, 0, 40, 40, 40]", "    damping: [0, 8, 0, 40, 40]"),
+                "controller.hic.damping"));
+  CHECK(refused(variant("  force_coefficient: 2.0e4", "  force_coefficient: .nan"),
+                "environment.force_coefficient"));
+  CHECK(refused(variant("  z_step: 0.2 ", "  z_step: 0 "), "task.z_step"));
+  CHECK(refused(variant("  x_min: -2.0 ", "  x_min: 1.0 "), "task.x_min"));
+  CHECK(refused(variant("  output_rate: 100 ", "  output_rate: 5000 "), "output_rate"));
+  CHECK(refused(variant("  sample_time: 0.1 ", "  sample_tim: 0.1 "), "noise"));
+  CHECK(refused(variant("  sensor_power: 0.2 ", "  sensor_power: -0.2 "), "noise.sensor_power"));
+  CHECK(refused(variant("noise:", "noise_off:"), "noise"));
+  CHECK(refused(variant("  load_distribution: moore_penrose", "  load_distribution: equal"),
+                "controller.load_distribution"));
+}
