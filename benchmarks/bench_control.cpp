@@ -65,10 +65,6 @@ BENCHMARK(BM_ControlStep)->Repetitions(15)->ReportAggregatesOnly(true);
 void BM_Scenario(benchmark::State& st) {
   const sim::ClosedLoopScenario& s = paperScenario();
   const auto kind = static_cast<sim::PlantKind>(st.range(0));
-  if (kind == sim::PlantKind::Reference && !sim::referencePlantAvailable()) {
-    st.SkipWithError("built without the reference");
-    return;
-  }
   sim::RunOptions options;
   options.noise = false;
   double simulated = 0.0, wall = 0.0;

@@ -11,10 +11,7 @@ file(GLOB_RECURSE coop_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_library(coop_core STATIC ${coop_core_sources})
 target_include_directories(coop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coop_core PUBLIC coop_model yaml-cpp nlohmann_json::nlohmann_json
-                                       Boost::headers)
-if(TARGET coop_reference)
-  target_link_libraries(coop_core PUBLIC coop_reference)
-endif()
+                                       Boost::headers coop_reference)
 target_compile_features(coop_core PUBLIC cxx_std_17)
 
 file(GLOB coop_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -102,10 +102,6 @@ TEST_CASE("Closed loop: the plunge is the critically damped HIC response", "[con
 }
 
 TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control][sim][reference]") {
-  if (!referencePlantAvailable()) {
-    WARN("coop_core built without the Simbody reference; skipped");
-    return;
-  }
   const Recorded a = run(PlantKind::Reduced, 3.0, false);
   const Recorded b = run(PlantKind::Reference, 3.0, false);
   REQUIRE(a.result.complete);
@@ -156,10 +152,6 @@ TEST_CASE("Closed loop with noise: same seed, same trajectory; other seed, other
 // Run with `control_tests "[long]"`.
 TEST_CASE("Closed loop: reduced and reference plants agree over the 200 s scenario",
           "[.][long][control][sim][reference]") {
-  if (!referencePlantAvailable()) {
-    WARN("coop_core built without the Simbody reference; skipped");
-    return;
-  }
   const double duration = paperScenario().simulation.duration;
   const Recorded a = run(PlantKind::Reduced, duration, false);
   const Recorded b = run(PlantKind::Reference, duration, false);

@@ -36,8 +36,6 @@ void runSimulateCommand(const SimulateOptions& o) {
   run.duration = o.duration > 0.0 ? o.duration : scenario.simulation.duration;
   run.noise = o.noise.empty() ? scenario.noise.enabled : o.noise == "on";
   run.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise.seed;
-  if (kind == sim::PlantKind::Reference && !sim::referencePlantAvailable())
-    throw std::runtime_error("--plant reference: coop was built without the Simbody reference");
 
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -1,17 +1,8 @@
-// The Simbody reference as a plant, when coop_core is built with coop_reference (its include
-// directory is then on the path).
-#include <stdexcept>
-
+// The Simbody reference (reference/) as a plant.
+#include "coop/reference/reference_simulator.hpp"
 #include "coop/sim/plant.hpp"
 
-#if __has_include("coop/reference/reference_simulator.hpp")
-#include "coop/reference/reference_simulator.hpp"
-#define COOP_SIM_HAVE_REFERENCE 1
-#endif
-
 namespace coop::sim {
-
-#ifdef COOP_SIM_HAVE_REFERENCE
 
 namespace {
 
@@ -45,29 +36,11 @@ class ReferencePlant final : public Plant {
 
 }  // namespace
 
-bool referencePlantAvailable() {
-  return true;
-}
-
-#else
-
-bool referencePlantAvailable() {
-  return false;
-}
-
-#endif
-
 std::unique_ptr<Plant> makePlant(PlantKind kind, const CooperativeModel& model,
                                  const ReducedPlantOptions& reduced,
                                  const ReferencePlantOptions& reference) {
   if (kind == PlantKind::Reduced) return std::make_unique<ReducedPlant>(model, reduced);
-#ifdef COOP_SIM_HAVE_REFERENCE
   return std::make_unique<ReferencePlant>(model, reference);
-#else
-  (void)reference;
-  throw std::runtime_error(
-      "the reference plant is not available: coop was built without the Simbody reference");
-#endif
 }
 
 }  // namespace coop::sim

@@ -88,10 +88,7 @@ struct ReferencePlantOptions {
   double constraint_tolerance = 1e-12;
 };
 
-/// True when coop_core was built with the Simbody reference.
-bool referencePlantAvailable();
-
-/// A plant of the given kind. Throws std::runtime_error for the reference when it is not built.
+/// A plant of the given kind.
 std::unique_ptr<Plant> makePlant(PlantKind kind, const CooperativeModel& model,
                                  const ReducedPlantOptions& reduced,
                                  const ReferencePlantOptions& reference);
