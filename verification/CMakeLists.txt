@@ -82,6 +82,10 @@ endif()
 if(TARGET verify_tests AND TARGET coop_verification)
   target_link_libraries(verify_tests PRIVATE coop_verification)
 endif()
+# The printed-equation adjudications live in coop_verification (coop verify runs them too).
+if(TARGET reference_tests AND TARGET coop_verification)
+  target_link_libraries(reference_tests PRIVATE coop_verification)
+endif()
 if(TARGET coop AND TARGET coop_verification)
   # `coop verify --quick` is part of CTest (issue 5: <= 1 minute on the project machine).
   # The printed-equation records the reference suites write (to their working directory, this
@@ -89,4 +93,8 @@ if(TARGET coop AND TARGET coop_verification)
   add_test(NAME verify_quick COMMAND coop verify --quick --out ${CMAKE_BINARY_DIR}/verify-quick
                                      --results ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(verify_quick PROPERTIES TIMEOUT 300)
+  # The golden regression (issue 5): the reference plant against fixtures/golden, every case in
+  # full (about 20 s); exit 1 on a difference above tolerance.
+  add_test(NAME golden_compare COMMAND coop golden --dir ${PROJECT_SOURCE_DIR}/fixtures/golden)
+  set_tests_properties(golden_compare PROPERTIES TIMEOUT 300)
 endif()

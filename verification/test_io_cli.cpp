@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -242,4 +243,36 @@ TEST_CASE("coop eval: bad input exits 2 with one line on stderr and nothing on s
     CHECK(run.out.empty());
     CHECK_THAT(run.err, Catch::Matchers::Contains("--state"));
   }
+}
+
+TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed value",
+          "[io][cli][golden]") {
+  ScratchDirectory dir;
+  const CommandResult missing = runCoop("golden --dir " + shellQuoted(dir.path() + "/none"));
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find("manifest.json") != std::string::npos);
+
+  // A copy of the golden set with one position moved by 5e-9 m (tolerance 1e-9 m).
+  const std::string copy = dir.path() + "/golden";
+  std::filesystem::copy(std::string(COOP_FIXTURES_DIR) + "/golden", copy);
+  const std::string csv = copy + "/random_n1_smooth.csv";
+  std::istringstream lines(readWholeFile(csv));
+  std::string line, text;
+  int data_row = -2;  // the header row counts as -1, the first data row (t = 0) as 0
+  while (std::getline(lines, line)) {
+    if (!line.empty() && line[0] != '#' && ++data_row == 30) {
+      const auto first = line.find(','), second = line.find(',', first + 1);
+      const double p_x = std::stod(line.substr(first + 1, second - first - 1)) + 5e-9;
+      char buffer[40];
+      std::snprintf(buffer, sizeof buffer, "%.17g", p_x);
+      line = line.substr(0, first + 1) + buffer + line.substr(second);
+    }
+    text += line + "\n";
+  }
+  std::ofstream(csv) << text;
+  const CommandResult changed = runCoop("golden --quick --dir " + shellQuoted(copy));
+  CHECK(changed.exit_code == 1);
+  CHECK(changed.out.find("random_n1_smooth.csv        p_x") != std::string::npos);
+  CHECK(changed.out.find("ABOVE TOLERANCE") != std::string::npos);
+  CHECK(changed.err.find("differ by more than their tolerance") != std::string::npos);
 }

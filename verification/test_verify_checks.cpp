@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <iostream>
 
+#include "coop/sim/scenario_sections.hpp"
 #include "coop/verification/check.hpp"
 #include "coop/verification/checks.hpp"
 
@@ -142,4 +143,47 @@ TEST_CASE("verify: judge fails NaN and errors above tolerance", "[verify][framew
   r.worst_error = 1e-6;
   r.judge();
   CHECK(r.passed);
+}
+
+// ---------------------------------------------------------------------------------------
+// The closed loop (checks_closed_loop.cpp)
+
+TEST_CASE("verify: closed loop, reduced vs reference plant", "[verify][sim]") {
+  const CheckResult r = checkClosedLoopPlants(quickContext());
+  show(r);
+  CHECK(r.passed);
+  CHECK(r.samples == 4001);  // 4 s at the 1 kHz control rate, both ends
+  // Not vacuous: the plants differ by rounding, not by nothing (identical results would mean
+  // the same plant ran twice).
+  CHECK(r.worst_error > 0.0);
+  CHECK(r.worst_error < 1.0);
+  CHECK(r.figures.size() == 2);
+}
+
+TEST_CASE("verify: the paper's claims of DESIGN §7 and Fig. 7-14", "[verify][sim]") {
+  const CheckResult r = checkPaperClaims(quickContext());
+  show(r);
+  CHECK(r.passed);
+  CHECK(r.samples == 6);  // settling, overshoot, force error, x_min, x_max, z step
+  REQUIRE(r.figures.size() == 8);
+  for (const Figure& f : r.figures) CHECK(f.svg.find("<svg") != std::string::npos);
+
+  // A wrong controller fails: an underdamped Y axis (D_t = 2 instead of the critical 8)
+  // overshoots and settles late.
+  coop::sim::ClosedLoopScenario wrong = coop::sim::loadClosedLoopScenario(paperScenarioPath());
+  wrong.controller.hic.damping(1) = 2.0;
+  const CheckResult bad = checkPaperClaimsOn(wrong, 10.0, true);
+  show(bad);
+  CHECK_FALSE(bad.passed);
+  CHECK(bad.worst_at.find("y_overshoot") != std::string::npos);
+}
+
+TEST_CASE("verify: closed loop with noise is reported, not judged", "[verify][sim]") {
+  const CheckResult r = checkClosedLoopNoise(quickContext());
+  show(r);
+  CHECK(r.informational);
+  CHECK(r.passed);
+  // The known finding: the specified sensor noise drives Y to centimetres RMS, beyond the 1 cm
+  // depth (noise off, the Y error after settling is micrometres).
+  CHECK(r.worst_error > 0.01);
 }

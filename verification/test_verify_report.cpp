@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "coop/verification/check.hpp"
@@ -177,4 +178,38 @@ TEST_CASE("report: histograms count every finite value once", "[verify][report]"
   CHECK(a == 3);  // NaN dropped, exact zero kept (as 1e-18)
   CHECK(b == 1);
   CHECK(f.series[0].x.size() == 8);
+}
+
+TEST_CASE("report: informational rows, pre-rendered figures and records measured twice",
+          "[verify][report]") {
+  VerificationRun run = sampleRun();
+  CheckResult info;
+  info.name = "info_check";
+  info.title = "reported, not judged";
+  info.informational = true;
+  info.worst_error = 0.03;
+  info.tolerance = std::numeric_limits<double>::infinity();
+  info.passed = true;
+  Figure drawn;
+  drawn.id = "drawn";
+  drawn.title = "drawn elsewhere";
+  drawn.svg = "<?xml version=\"1.0\"?>\n<svg id=\"gnuplot_canvas\"><g id=\"gpPt0\"/>MARKER</svg>\n";
+  info.figures.push_back(drawn);
+  run.results.push_back(info);
+  // The reference suite's record of a spot a check measured itself is shown once.
+  run.external_printed_equations.push_back({"eq15.json", run.results[0].printed_equations[0]});
+  CHECK(run.failedChecks() == std::vector<std::string>{"bad_check"});
+
+  const fs::path dir = freshDirectory("report-info");
+  writeReports(run, (dir / "out").string());
+  const std::string md = readAll(dir / "out" / "report.md");
+  const std::string html = readAll(dir / "out" / "report.html");
+  CHECK(md.find("**INFO**") != std::string::npos);
+  CHECK(html.find("class=\"info\"") != std::string::npos);
+  // Inlined as given (without the XML prolog), its gnuplot ids prefixed with the figure key.
+  CHECK(html.find("MARKER") != std::string::npos);
+  CHECK(html.find("<?xml") == std::string::npos);
+  CHECK(html.find("info_check_drawn_gnuplot_canvas") != std::string::npos);
+  CHECK(fs::exists(dir / "out" / "figures" / "info_check-drawn.svg"));
+  CHECK(md.find("reference suite: eq15.json") == std::string::npos);
 }

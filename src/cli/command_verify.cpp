@@ -74,10 +74,12 @@ void registerVerifyCommand(CLI::App& app) {
   CLI::App* verify = app.add_subcommand(
       "verify",
       "Run every cross-check (reduced model vs Newton-Euler and Simbody, Eq. 15, Appendix B, "
-      "Eq. 6, grasp matrix, energy and passivity of Section 4.2, Theorem 1) and write "
-      "report.md and report.html; exit 1 when a check fails");
+      "Eq. 6, grasp matrix, energy and passivity of Section 4.2, Theorem 1, the printed "
+      "equations, the closed loop on both plants, the paper's claims with Fig. 7-14, the RMS "
+      "errors with noise, the golden trajectories) and write report.md and report.html; exit 1 "
+      "when a check fails");
   verify->add_option("--out", options->out_directory, "report directory (default verify-out)");
-  verify->add_flag("--quick", options->quick, "reduced sample sizes (about a minute)");
+  verify->add_flag("--quick", options->quick, "reduced sample sizes (under a minute)");
   verify->add_option("--seed", options->seed, "base seed of the random states");
   verify->add_option("--only", options->only, "run only the checks whose names contain these");
   verify->add_option("--results", options->results_directory,

@@ -18,4 +18,8 @@ void registerVerifyCommand(CLI::App& app);
 /// `coop simulate SCENARIO [--plant ..] [--out DIR] [--seed N] [--noise on|off] [--duration T]`.
 void registerSimulateCommand(CLI::App& app);
 
+/// `coop golden [--update] [--dir DIR] [--quick]`: compare with (or regenerate) the golden
+/// reference trajectories of fixtures/golden.
+void registerGoldenCommand(CLI::App& app);
+
 }  // namespace coop::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   coop::cli::registerEvalCommand(app);
   coop::cli::registerVerifyCommand(app);
   coop::cli::registerSimulateCommand(app);
+  coop::cli::registerGoldenCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -2,6 +2,8 @@
 // its own header), implement it under verification/lib/src and add one line here.
 #include "coop/verification/check.hpp"
 #include "coop/verification/checks.hpp"
+#include "coop/verification/golden.hpp"
+#include "coop/verification/printed_equations.hpp"
 
 namespace coop::verification {
 
@@ -19,6 +21,14 @@ CheckRegistry builtinChecks() {
       {"energy_conservation", "Section 4.2: energy conservation", checkEnergyConservation});
   registry.add({"passivity", "Section 4.2: Eq. 27-32 passivity", checkPassivity});
   registry.add({"theorem1_regulation", "Theorem 1: regulation", checkTheorem1Regulation});
+  registry.add({"printed_equations", "DESIGN §4: printed equations", checkPrintedEquations});
+  registry.add(
+      {"closed_loop_plants", "closed loop: reduced vs reference plant", checkClosedLoopPlants});
+  registry.add({"paper_claims", "DESIGN §7: paper claims (Fig. 7-14)", checkPaperClaims});
+  registry.add({"closed_loop_noise", "closed loop with noise: RMS errors (informational)",
+                checkClosedLoopNoise});
+  registry.add({"golden_regression", "golden regression: reference plant vs fixtures/golden",
+                checkGoldenRegression});
   return registry;
 }
 

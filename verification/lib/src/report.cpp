@@ -69,8 +69,14 @@ std::vector<PrintedRow> printedRows(const VerificationRun& run) {
   for (const CheckResult& r : run.results)
     for (const PrintedEquationResult& p : r.printed_equations)
       rows.push_back({p, "coop verify: " + r.name});
-  for (const auto& [file, p] : run.external_printed_equations)
-    rows.push_back({p, "reference suite: " + file});
+  // A record of the reference suite that coop verify measured itself (same equation and spot,
+  // the same computation: printed_equations.hpp) is shown once, as coop verify's.
+  for (const auto& [file, p] : run.external_printed_equations) {
+    const bool measured_here = std::any_of(rows.begin(), rows.end(), [&](const PrintedRow& row) {
+      return row.record.equation == p.equation && row.record.spot == p.spot;
+    });
+    if (!measured_here) rows.push_back({p, "reference suite: " + file});
+  }
   std::stable_sort(rows.begin(), rows.end(), [](const PrintedRow& a, const PrintedRow& b) {
     return equationNumber(a.record.equation) < equationNumber(b.record.equation);
   });
@@ -133,8 +139,14 @@ std::string htmlEscape(const std::string& s) {
   return out;
 }
 
-std::string passText(bool passed) {
-  return passed ? "PASS" : "FAIL";
+std::string passText(const CheckResult& r) {
+  if (r.informational && r.passed) return "INFO";
+  return r.passed ? "PASS" : "FAIL";
+}
+
+std::string passClass(const CheckResult& r) {
+  if (r.informational && r.passed) return "info";
+  return r.passed ? "pass" : "fail";
 }
 
 }  // namespace
@@ -251,14 +263,18 @@ std::string renderFigureSvg(const Figure& figure, const std::string& work_direct
     }
     throw std::runtime_error("gnuplot failed on figure " + figure.id + ": " + message);
   }
-  std::string text = readFile(svg.string());
-  const auto start = text.find("<svg");
-  if (start == std::string::npos) throw std::runtime_error("gnuplot wrote no <svg> element");
-  text = text.substr(start);
+  return inlineSvg(readFile(svg.string()), figure.id);
+}
+
+std::string inlineSvg(const std::string& svg_file_text, const std::string& figure_id) {
+  const auto start = svg_file_text.find("<svg");
+  if (start == std::string::npos)
+    throw std::runtime_error("figure " + figure_id + ": no <svg> element");
+  std::string text = svg_file_text.substr(start);
   // gnuplot gives every SVG the same element ids; prefix them with the figure id so that many
   // figures can be inline in one HTML page.
   std::string prefix;
-  for (const char c : figure.id) prefix += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  for (const char c : figure_id) prefix += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
   for (const char* id :
        {"gpPt", "gpDot", "greybox", "textbox", "gnuplot_canvas", "gnuplot_plot_"}) {
     const std::string from(id), to = prefix + "_" + id;
@@ -298,7 +314,7 @@ std::string markdownReport(const VerificationRun& run,
   md << "## Summary\n\n| check | result | worst error | tolerance | samples | time [s] |\n"
      << "|---|---|---|---|---|---|\n";
   for (const CheckResult& r : run.results)
-    md << "| [" << r.name << "](#" << r.name << ") | **" << passText(r.passed) << "** | "
+    md << "| [" << r.name << "](#" << r.name << ") | **" << passText(r) << "** | "
        << formatNumber(r.worst_error) << " | " << formatNumber(r.tolerance) << " | " << r.samples
        << " | " << formatNumber(r.seconds) << " |\n";
 
@@ -322,8 +338,7 @@ std::string markdownReport(const VerificationRun& run,
           "COOP_RESULTS_DIR): the rows above are the ones coop verify measures itself.\n";
   md << "\n## Checks\n";
   for (const CheckResult& r : run.results) {
-    md << "\n<a id=\"" << r.name << "\"></a>\n### " << r.name << ": " << passText(r.passed)
-       << "\n\n"
+    md << "\n<a id=\"" << r.name << "\"></a>\n### " << r.name << ": " << passText(r) << "\n\n"
        << r.title << "\n\n"
        << "- compared: " << r.compared << "\n"
        << "- metric: " << r.metric << "\n"
@@ -366,6 +381,7 @@ std::string htmlReport(const VerificationRun& run,
     << "th,td{border:1px solid #bbb;padding:0.25em 0.6em;text-align:left;vertical-align:top}\n"
     << "th{background:#eee}\n.pass{color:#fff;background:#2a7d2a;font-weight:bold}\n"
     << ".fail{color:#fff;background:#b22;font-weight:bold}\n"
+    << ".info{color:#fff;background:#2a5d9d;font-weight:bold}\n"
     << "td.num{font-family:monospace;text-align:right}\n"
     << ".figure{margin:1em 0}\n.figure svg{max-width:100%;height:auto}\n"
     << ".caption{font-style:italic;font-size:0.9em}\n.note{background:#fff6d5;padding:0.4em;"
@@ -395,7 +411,7 @@ std::string htmlReport(const VerificationRun& run,
        "error</th><th>tolerance</th><th>samples</th><th>time [s]</th></tr>\n";
   for (const CheckResult& r : run.results)
     h << "<tr><td><a href=\"#" << r.name << "\">" << htmlEscape(r.name) << "</a></td><td class=\""
-      << (r.passed ? "pass" : "fail") << "\">" << passText(r.passed) << "</td><td class=\"num\">"
+      << passClass(r) << "\">" << passText(r) << "</td><td class=\"num\">"
       << formatNumber(r.worst_error) << "</td><td class=\"num\">" << formatNumber(r.tolerance)
       << "</td><td class=\"num\">" << r.samples << "</td><td class=\"num\">"
       << formatNumber(r.seconds) << "</td></tr>\n";
@@ -419,8 +435,8 @@ std::string htmlReport(const VerificationRun& run,
          "measures itself.</p>\n";
   h << "<h2>Checks</h2>\n";
   for (const CheckResult& r : run.results) {
-    h << "<h3 id=\"" << r.name << "\">" << htmlEscape(r.name) << " <span class=\""
-      << (r.passed ? "pass" : "fail") << "\">&nbsp;" << passText(r.passed) << "&nbsp;</span></h3>\n"
+    h << "<h3 id=\"" << r.name << "\">" << htmlEscape(r.name) << " <span class=\"" << passClass(r)
+      << "\">&nbsp;" << passText(r) << "&nbsp;</span></h3>\n"
       << "<p>" << htmlEscape(r.title) << "</p>\n<table>\n";
     meta("compared", r.compared);
     meta("metric", r.metric);
@@ -465,7 +481,7 @@ void writeReports(const VerificationRun& run, const std::string& out_directory) 
       try {
         Figure named = f;
         named.id = key;
-        std::string svg = renderFigureSvg(named, work);
+        std::string svg = f.svg.empty() ? renderFigureSvg(named, work) : inlineSvg(f.svg, key);
         writeFileAtomically((fs::path(out_directory) / "figures" / (key + ".svg")).string(), svg);
         svgs.emplace_back(key, std::move(svg));
       } catch (const std::exception& e) {

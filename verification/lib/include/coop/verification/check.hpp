@@ -36,6 +36,9 @@ struct Figure {
   bool log_y = false;  ///< logarithmic y axis (only positive values are drawn)
   std::vector<FigureSeries> series;
   std::string caption;
+  /// A figure another part already rendered (e.g. `coop simulate`'s Fig. 7-14): its SVG text,
+  /// inlined as it is (series are then ignored).
+  std::string svg;
 };
 
 /// Histogram of one or more groups of values (log10 of each value when `log10_values`, for
@@ -65,6 +68,9 @@ struct CheckResult {
   std::string worst_at;      ///< where the worst error occurred
   long samples = 0;
   bool passed = false;
+  /// An informational row (reported as INFO, not judged): `passed` then only says that the
+  /// measurement itself ran (e.g. the closed loop with noise, whose RMS errors are reported).
+  bool informational = false;
   double seconds = 0.0;  ///< wall time, set by the runner
   std::vector<ResultRow> rows;
   std::vector<Figure> figures;

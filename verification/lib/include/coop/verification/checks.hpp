@@ -5,6 +5,9 @@
 // Theorem 1). Each returns a judged CheckResult; builtinChecks() registers them all.
 #pragma once
 
+#include <string>
+
+#include "coop/sim/simulation.hpp"
 #include "coop/verification/check.hpp"
 
 namespace coop::verification {
@@ -48,5 +51,30 @@ CheckResult checkPassivity(const CheckContext& context);
 /// Section 4.2.2, Theorem 1: regulation to a constant x_o^d without uncertainty (gravity
 /// compensated by h_o^t = h_g): the pose error decays; fitted exponential rate, final error.
 CheckResult checkTheorem1Regulation(const CheckContext& context);
+
+// ---------------------------------------------------------------------------------------
+// The closed loop (DESIGN §5-7) on the paper's scenario (checks_closed_loop.cpp)
+
+/// fixtures/paper_peeling.yaml of the source tree this library was built from.
+std::string paperScenarioPath();
+
+/// The closed loop of Fig. 4 on the reduced and on the reference plant, noise off (quick: 4 s,
+/// full: 30 s): worst tool-position difference against 1e-6 m and worst h_e difference against
+/// 1e-4 N, each as a fraction of its tolerance; plant-difference traces as figures.
+CheckResult checkClosedLoopPlants(const CheckContext& context);
+
+/// The claims of DESIGN §7 (Fig. 7-14) on the reduced plant, noise off (quick: 50 s, the
+/// first raster row and Z step; full: the scenario's 200 s), judged by sim::acceptanceChecks
+/// (the summary of `coop simulate`); the paper's Fig. 7-14 as figures.
+CheckResult checkPaperClaims(const CheckContext& context);
+
+/// The same judgement on any closed-loop scenario over `duration` seconds (the suite uses it to
+/// show that a wrong controller fails the claims).
+CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double duration,
+                               bool quick);
+
+/// Informational: the closed loop on the reduced plant with noise on (the scenario's noise
+/// seed): RMS Y, force and orientation errors and the raster's extents; Fig. 7-14 with noise.
+CheckResult checkClosedLoopNoise(const CheckContext& context);
 
 }  // namespace coop::verification

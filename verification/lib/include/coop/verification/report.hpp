@@ -22,6 +22,10 @@ std::vector<std::pair<std::string, PrintedEquationResult>> loadPrintedEquationRe
 /// returns the <svg> element. Throws std::runtime_error when gnuplot fails.
 std::string renderFigureSvg(const Figure& figure, const std::string& work_directory);
 
+/// The <svg> element of an SVG file's text, its gnuplot element ids prefixed with `figure_id`
+/// so that many figures can be inline in one HTML page. Throws when there is no <svg>.
+std::string inlineSvg(const std::string& svg_file_text, const std::string& figure_id);
+
 /// Writes `text` to `path` through a temporary name and a rename.
 void writeFileAtomically(const std::string& path, const std::string& text);
 

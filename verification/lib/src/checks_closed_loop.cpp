@@ -1,0 +1,266 @@
+// The closed loop of Fig. 4 (DESIGN §5-7) in `coop verify`: the reduced and the reference
+// plants against each other, the paper's claims (Fig. 7-14) judged by the simulation's own
+// summary (sim::acceptanceChecks), and the RMS errors with noise on. Every run goes through
+// sim::runClosedLoop, the one closed loop of the project; the figures of Fig. 7-14 are the SVGs
+// `coop simulate` writes (sim::writeFigures), inlined.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "check_util.hpp"
+#include "coop/sim/output.hpp"
+#include "coop/sim/plant.hpp"
+#include "coop/sim/scenario_sections.hpp"
+#include "coop/sim/simulation.hpp"
+#include "coop/verification/checks.hpp"
+
+#ifndef COOP_SOURCE_DIR
+#define COOP_SOURCE_DIR "."
+#endif
+
+namespace coop::verification {
+
+using detail::sci;
+
+namespace fs = std::filesystem;
+
+std::string paperScenarioPath() {
+  return std::string(COOP_SOURCE_DIR) + "/fixtures/paper_peeling.yaml";
+}
+
+namespace {
+
+/// Every control step of one closed-loop run and its result.
+struct RecordedRun {
+  sim::RunResult result;
+  std::vector<sim::TrajectorySample> steps;
+};
+
+RecordedRun runPaperScenario(const sim::ClosedLoopScenario& scenario, sim::PlantKind kind,
+                             double duration, bool noise) {
+  auto plant = sim::makePlant(kind, scenario.model, scenario.simulation.reduced,
+                              scenario.simulation.reference);
+  RecordedRun run;
+  sim::RunOptions options;
+  options.duration = duration;
+  options.noise = noise;
+  options.seed = scenario.noise.seed;
+  options.on_step = [&run](const sim::TrajectorySample& row) { run.steps.push_back(row); };
+  run.result = sim::runClosedLoop(scenario, *plant, options);
+  return run;
+}
+
+std::string seconds(double t) {
+  std::ostringstream s;
+  s << t << " s";
+  return s.str();
+}
+
+/// The SVGs of Fig. 7-14 that `coop simulate` writes for `result` (sim::writeFigures), as
+/// pre-rendered report figures. A gnuplot failure becomes a note, not a failed check.
+void addPaperFigures(CheckResult& r, const sim::ClosedLoopScenario& scenario,
+                     const sim::RunResult& result, const std::string& id_suffix) {
+  char pattern[] = "/tmp/coop-verify-fig-XXXXXX";
+  const char* tmp = mkdtemp(pattern);
+  if (tmp == nullptr) throw std::runtime_error("cannot create a temporary directory in /tmp");
+  const fs::path dir(tmp);
+  try {
+    sim::writeTrajectoryCsv((dir / "trajectory.csv").string(), scenario, result,
+                            sim::RunDescription{paperScenarioPath()});
+    sim::writeFigures(dir.string(), "trajectory.csv", scenario, result);
+    for (const sim::FigureSpec& spec : sim::paperFigures()) {
+      std::ifstream in(dir / spec.file, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      Figure figure;
+      figure.id = "fig" + std::to_string(spec.number) + id_suffix;
+      figure.title = "Fig. " + std::to_string(spec.number) + ": " + spec.caption;
+      figure.caption = "Fig. " + std::to_string(spec.number) + " of the paper: " + spec.caption +
+                       " (" + sim::plantName(result.plant) + " plant, noise " +
+                       (result.noise ? "on" : "off") + ", as `coop simulate` draws it).";
+      figure.svg = text.str();
+      if (figure.svg.empty()) throw std::runtime_error("gnuplot wrote no " + spec.file);
+      r.figures.push_back(std::move(figure));
+    }
+  } catch (const std::exception& e) {
+    r.notes.push_back(std::string("Fig. 7-14 not drawn: ") + e.what());
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+}
+
+}  // namespace
+
+CheckResult checkClosedLoopPlants(const CheckContext& context) {
+  CheckResult r;
+  r.name = "closed_loop_plants";
+  r.title = "Closed loop (Fig. 4) on the reduced plant (Eq. 13) vs the Simbody reference plant";
+  const double position_tolerance = 1e-6, force_tolerance = 1e-4;
+  r.compared =
+      "the paper's scenario, noise off, controller at 1 kHz: the tool position p_t and the "
+      "tool wrench h_e at every control step, reduced plant vs reference plant";
+  r.metric =
+      "max over steps of max(|dp_t|_inf / 1e-6 m, |dh_e|_inf / 1e-4 N): each difference as a "
+      "fraction of its tolerance";
+  r.tolerance = 1.0;
+  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(paperScenarioPath());
+  // Full: 30 s (the reference plant runs the 200 s scenario in about 4 minutes, too long for
+  // the full report's budget); it covers the plunge, the first -X leg's start and its switch.
+  const double duration = context.quick ? 4.0 : 30.0;
+  const RecordedRun reduced = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, false);
+  const RecordedRun reference =
+      runPaperScenario(scenario, sim::PlantKind::Reference, duration, false);
+  if (!reduced.result.complete) r.notes.push_back("reduced run: " + reduced.result.failure);
+  if (!reference.result.complete) r.notes.push_back("reference run: " + reference.result.failure);
+  const std::size_t n = std::min(reduced.steps.size(), reference.steps.size());
+  double worst_position = 0.0, worst_force = 0.0, worst_position_at = 0.0, worst_force_at = 0.0;
+  FigureSeries position_trace{"|dp_t|_inf [m]", {}, {}}, force_trace{"|dh_e|_inf [N]", {}, {}};
+  for (std::size_t k = 0; k < n; ++k) {
+    const sim::TrajectorySample &a = reduced.steps[k], &b = reference.steps[k];
+    const double dp = (a.tool_position - b.tool_position).cwiseAbs().maxCoeff();
+    const double df = (a.tool_wrench - b.tool_wrench).cwiseAbs().maxCoeff();
+    if (dp > worst_position || !std::isfinite(dp)) worst_position = dp, worst_position_at = a.t;
+    if (df > worst_force || !std::isfinite(df)) worst_force = df, worst_force_at = a.t;
+    position_trace.x.push_back(a.t);
+    position_trace.y.push_back(dp);
+    force_trace.x.push_back(a.t);
+    force_trace.y.push_back(df);
+  }
+  r.samples = static_cast<long>(n);
+  const bool complete = reduced.result.complete && reference.result.complete &&
+                        reduced.steps.size() == reference.steps.size();
+  r.worst_error = complete
+                      ? std::max(worst_position / position_tolerance, worst_force / force_tolerance)
+                      : std::numeric_limits<double>::infinity();
+  r.worst_at = worst_position / position_tolerance >= worst_force / force_tolerance
+                   ? "tool position, t = " + seconds(worst_position_at)
+                   : "h_e, t = " + seconds(worst_force_at);
+  r.addRow("simulated time", seconds(duration) + (context.quick ? " (quick)" : ""));
+  r.addRow("max tool position difference",
+           sci(worst_position) + " m at t = " + seconds(worst_position_at) + " (tolerance 1e-6 m)");
+  r.addRow("max h_e difference",
+           sci(worst_force) + " N at t = " + seconds(worst_force_at) + " (tolerance 1e-4 N)");
+  r.addRow("reference weld error (max)", sci(reference.result.metrics.max_constraint_error));
+  r.addRow("tool x at the end (reduced / reference)",
+           sci(reduced.steps.empty() ? 0.0 : reduced.steps.back().tool_position.x()) + " / " +
+               sci(reference.steps.empty() ? 0.0 : reference.steps.back().tool_position.x()) +
+               " m");
+  r.addRow("wall time (reduced / reference)",
+           seconds(reduced.result.wall_seconds) + " / " + seconds(reference.result.wall_seconds));
+  if (!context.quick)
+    r.notes.push_back(
+        "The full run compares the first 30 s (not the scenario's 200 s): the reference plant "
+        "takes about 4 minutes for 200 s, beyond the full report's 10-minute budget with the "
+        "other checks.");
+  for (auto [id, title, series] :
+       {std::make_tuple("position", "Plant difference: tool position", &position_trace),
+        std::make_tuple("force", "Plant difference: tool wrench h_e", &force_trace)}) {
+    Figure f;
+    f.id = std::string("difference-") + id;
+    f.title = title;
+    f.x_label = "t [s]";
+    f.y_label = series->label;
+    f.log_y = true;
+    f.series = {thinned(*series)};
+    f.caption = std::string("Reduced minus reference plant, closed loop, noise off (") + title +
+                "; max over the components).";
+    r.figures.push_back(std::move(f));
+  }
+  r.judge();
+  return r;
+}
+
+CheckResult checkPaperClaims(const CheckContext& context) {
+  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(paperScenarioPath());
+  // Quick: 50 s, the first -X pass (2-22 s), the Z step and the +X pass back (to about 44 s),
+  // so that every claim can be judged (20 s would end inside the first pass).
+  const double duration = context.quick ? 50.0 : scenario.simulation.duration;
+  return checkPaperClaimsOn(scenario, duration, context.quick);
+}
+
+CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double duration,
+                               bool quick) {
+  CheckResult r;
+  r.name = "paper_claims";
+  r.title = "DESIGN §7: the paper's claims (Fig. 7-14) on the reduced plant, noise off";
+  const RecordedRun run = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, false);
+  const std::vector<sim::AcceptanceCheck> claims = sim::acceptanceChecks(scenario, run.result);
+  r.compared =
+      "the reduced plant's closed loop on the paper's scenario against the claims of DESIGN §7, "
+      "as `coop simulate` judges them in summary.json (sim::acceptanceChecks)";
+  r.metric = "number of claims that fail (of " + std::to_string(claims.size()) +
+             "), an incomplete run counting as all failed";
+  r.tolerance = 0.0;
+  int failed = 0;
+  for (const sim::AcceptanceCheck& c : claims) {
+    if (!c.pass) {
+      ++failed;
+      r.worst_at += (r.worst_at.empty() ? "" : ", ") + c.name;
+    }
+    r.addRow(c.name, sci(c.value) + " (limit " + sci(c.limit) + "): " + (c.pass ? "PASS" : "FAIL") +
+                         " - " + c.description);
+  }
+  r.samples = static_cast<long>(claims.size());
+  r.worst_error = run.result.complete ? failed : static_cast<double>(claims.size());
+  if (!run.result.complete) r.notes.push_back("run incomplete: " + run.result.failure);
+  const sim::RunMetrics& m = run.result.metrics;
+  r.addRow("simulated time", seconds(duration) + (quick ? " (quick)" : ""));
+  r.addRow("legs (switches of the force reference)", std::to_string(m.legs.size()));
+  r.addRow("raster extents ^C x, z", "x in [" + sci(m.x_min) + ", " + sci(m.x_max) + "], z in [" +
+                                         sci(m.z_min) + ", " + sci(m.z_max) + "] m");
+  r.addRow("max internal wrench commanded (Eq. 23)", sci(m.max_internal_commanded));
+  r.addRow("wall time", seconds(run.result.wall_seconds));
+  addPaperFigures(r, scenario, run.result, "");
+  r.judge();
+  return r;
+}
+
+CheckResult checkClosedLoopNoise(const CheckContext& context) {
+  CheckResult r;
+  r.name = "closed_loop_noise";
+  r.title = "Closed loop with noise on (DESIGN §6-7): RMS errors (informational)";
+  r.informational = true;
+  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(paperScenarioPath());
+  const double duration = context.quick ? 50.0 : scenario.simulation.duration;
+  const RecordedRun run = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, true);
+  const sim::RunMetrics& m = run.result.metrics;
+  r.compared =
+      "the reduced plant's closed loop on the paper's scenario with the sensor noise and object "
+      "disturbance of the scenario (seed " +
+      std::to_string(scenario.noise.seed) + ") against the task's references";
+  r.metric = "RMS of the tool's Y error after the plunge [m] (reported, not judged)";
+  r.tolerance = std::numeric_limits<double>::infinity();
+  r.worst_error = m.rms_y_error;
+  r.samples = m.control_steps;
+  r.addRow("simulated time", seconds(duration) + (context.quick ? " (quick)" : ""));
+  r.addRow("RMS Y error after the plunge",
+           sci(m.rms_y_error) + " m (depth target " + sci(scenario.task.depth) + " m)");
+  r.addRow("RMS force error X / Z (judged windows)",
+           sci(m.rms_force_error_x) + " / " + sci(m.rms_force_error_z) +
+               " N (|F| = " + sci(scenario.task.force) + " N)");
+  r.addRow("RMS orientation error", sci(m.rms_orientation_error) + " rad");
+  r.addRow("raster extents ^C x, z", "x in [" + sci(m.x_min) + ", " + sci(m.x_max) + "], z in [" +
+                                         sci(m.z_min) + ", " + sci(m.z_max) + "] m");
+  r.addRow("legs (switches of the force reference)", std::to_string(m.legs.size()));
+  if (m.rms_y_error > scenario.task.depth)
+    r.notes.push_back(
+        "Finding: with the specified noise powers the sensor noise drives the Y axis to an RMS "
+        "error of " +
+        sci(m.rms_y_error) + " m, more than the " + sci(scenario.task.depth) +
+        " m depth: the tool leaves the material and the raster breaks up (see Fig. 13-14 "
+        "below). The paper's claims are judged with noise off (paper_claims).");
+  if (!run.result.complete) r.notes.push_back("run incomplete: " + run.result.failure);
+  addPaperFigures(r, scenario, run.result, "-noise");
+  r.judge();
+  r.passed = run.result.complete && std::isfinite(m.rms_y_error);
+  return r;
+}
+
+}  // namespace coop::verification
