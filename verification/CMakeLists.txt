@@ -58,7 +58,7 @@ endfunction()
 
 coop_add_test_suite(model_tests test_model_ coop_model)
 # The allocation guard replaces malloc and the global operator new, so it is its own executable.
-add_executable(model_alloc_tests alloc/test_model_alloc.cpp)
+add_executable(model_alloc_tests alloc/test_model_alloc.cpp alloc/allocation_counter.cpp)
 target_link_libraries(model_alloc_tests PRIVATE coop_catch_main coop_test_support coop_model)
 catch_discover_tests(model_alloc_tests TEST_PREFIX "model_alloc_tests:" PROPERTIES TIMEOUT 600)
 if(TARGET coop_reference)
@@ -68,7 +68,7 @@ if(TARGET coop_core)
   coop_add_test_suite(io_tests test_io_ coop_core)
   coop_add_test_suite(control_tests test_control_ coop_core)
   # The controller's allocation guard interposes the allocators: its own executable.
-  add_executable(control_alloc_tests alloc/test_control_alloc.cpp)
+  add_executable(control_alloc_tests alloc/test_control_alloc.cpp alloc/allocation_counter.cpp)
   target_link_libraries(control_alloc_tests PRIVATE coop_catch_main coop_test_support coop_core)
   catch_discover_tests(control_alloc_tests TEST_PREFIX "control_alloc_tests:" PROPERTIES TIMEOUT 600)
   coop_add_test_suite(verify_tests test_verify_ coop_core)
