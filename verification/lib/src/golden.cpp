@@ -14,6 +14,7 @@
 
 #include "check_util.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/sim/output.hpp"
 #include "coop/sim/plant.hpp"
 #include "coop/sim/scenario_sections.hpp"
 #include "coop/sim/simulation.hpp"
@@ -29,6 +30,7 @@
 namespace coop::verification {
 
 namespace fs = std::filesystem;
+using sim::writeFileAtomically;
 using json = nlohmann::ordered_json;
 using detail::sci;
 

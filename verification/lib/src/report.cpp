@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coop/sim/output.hpp"
+
 namespace coop::verification {
 
 namespace fs = std::filesystem;
@@ -20,19 +22,7 @@ namespace fs = std::filesystem;
 // ---------------------------------------------------------------------------------------
 // Files
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
-}
+using sim::writeFileAtomically;  // one implementation, in coop::sim (output.hpp)
 
 namespace {
 

@@ -26,9 +26,6 @@ std::string renderFigureSvg(const Figure& figure, const std::string& work_direct
 /// so that many figures can be inline in one HTML page. Throws when there is no <svg>.
 std::string inlineSvg(const std::string& svg_file_text, const std::string& figure_id);
 
-/// Writes `text` to `path` through a temporary name and a rename.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 /// The report as Markdown (figures referenced as figures/<id>.svg) and as HTML (figures
 /// inline). `svgs` maps figure ids to their rendered SVG (missing ids: a note instead).
 std::string markdownReport(const VerificationRun& run,
