@@ -22,6 +22,22 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra)
 
+# Code generation for the build machine's CPU (AVX2/AVX-512, FMA) for every coop target: the
+# reduced model's evaluation (benchmarks/bench_model.cpp, BM_ForwardDynamics) is about 1.5x
+# faster with it on the project's machines. The binaries then need that CPU (CI runs on the
+# same machine kind), and valgrind 3.19 cannot run AVX-512 code: configure with
+# -DCOOP_NATIVE=OFF for portable binaries or for valgrind. All of coop's targets get the same
+# flag, so the Eigen types' alignment (which depends on it) is the same in every target.
+option(COOP_NATIVE "Compile coop's targets with -march=native" ON)
+if(COOP_NATIVE)
+  add_compile_options(-march=native)
+  # GCC 12 warns falsely in its own avx512fintrin.h when Eigen's AVX-512 packets are inlined
+  # (GCC bug 105593, fixed in GCC 13): hundreds of lines per build otherwise.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
+
 add_subdirectory(model)
 # Layers, bottom up (DESIGN §8): model <- reference <- src (library coop_core + CLI coop)
 # <- verification. Nothing below includes anything above it.

@@ -2,7 +2,12 @@
 // the forward acceleration and the grasp wrenches: coop::forwardDynamics) for N arms, with
 // preallocated data. Medians of repetitions and an O(N) complexity fit.
 //
-//   build/coop_bench --benchmark_filter=ForwardDynamics
+// BM_ForwardDynamics uses anisotropic random parameters (full SPD J_o, J_i, damping and
+// stiffness): the general path. BM_ForwardDynamicsIsotropic uses isotropic ones (scalar
+// multiples of I), like the paper's case (fixtures/paper_peeling.yaml), for which the model
+// takes its scalar fast paths.
+//
+//   build/coop_bench --benchmark_filter=BM_ForwardDynamics
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -17,10 +22,10 @@ using namespace coop::verification;
 
 constexpr int kStates = 16;  // evaluations cycle through these states (power of two)
 
-void BM_ForwardDynamics(benchmark::State& st) {
+void forwardDynamicsBenchmark(benchmark::State& st, bool anisotropic) {
   const int n = static_cast<int>(st.range(0));
   Rng rng(1000 + n);
-  const CooperativeModel model = randomModel(rng, n, /*anisotropic=*/true);
+  const CooperativeModel model = randomModel(rng, n, anisotropic);
   CooperativeData data(model);
   std::vector<ObjectState> states;
   std::vector<CooperativeInput> inputs;
@@ -39,7 +44,27 @@ void BM_ForwardDynamics(benchmark::State& st) {
   st.counters["arms"] = n;
 }
 
+void BM_ForwardDynamics(benchmark::State& st) {
+  forwardDynamicsBenchmark(st, true);
+}
+void BM_ForwardDynamicsIsotropic(benchmark::State& st) {
+  forwardDynamicsBenchmark(st, false);
+}
+
 BENCHMARK(BM_ForwardDynamics)
+    ->ArgName("N")
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(4)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(64)
+    ->Repetitions(15)
+    ->ReportAggregatesOnly(true)
+    ->Complexity(benchmark::oN);
+
+BENCHMARK(BM_ForwardDynamicsIsotropic)
     ->ArgName("N")
     ->Arg(1)
     ->Arg(2)

@@ -4,3 +4,9 @@ add_library(coop_model STATIC src/spatial.cpp src/grasp.cpp src/cooperative.cpp)
 target_include_directories(coop_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coop_model PUBLIC Eigen3::Eigen)
 target_compile_features(coop_model PUBLIC cxx_std_17)
+# COOP_NATIVE (top-level CMakeLists.txt): a target that includes these headers must be compiled
+# with the same -march as the library, or the Eigen members of CooperativeData would be laid out
+# differently (their alignment depends on AVX); PUBLIC so that consumers get it too.
+if(COOP_NATIVE)
+  target_compile_options(coop_model PUBLIC -march=native)
+endif()

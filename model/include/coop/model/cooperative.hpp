@@ -41,13 +41,13 @@ namespace coop {
 /// Parameters of arm i (Eq. 7), immutable.
 struct ArmParameters {
   std::string name;
-  Pose grasp;                          ///< ^O x_i: EE frame {X_i} in the object frame {O}
-  double mass = 1.0;                   ///< m_i [kg]
-  Mat3 inertia = Mat3::Identity();     ///< J_i [kg m^2] about the EE origin, in {X_i}
-  Mat3 damping = Mat3::Zero();         ///< d_i [N s/m], world frame
-  Mat3 stiffness = Mat3::Zero();       ///< k_i [N/m], world frame
-  Mat3 rot_damping = Mat3::Zero();     ///< delta_i [N m s/rad], world frame
-  Mat3 rot_stiffness = Mat3::Zero();   ///< kappa_i [N m/rad], world frame
+  Pose grasp;                         ///< ^O x_i: EE frame {X_i} in the object frame {O}
+  double mass = 1.0;                  ///< m_i [kg]
+  Mat3 inertia = Mat3::Identity();    ///< J_i [kg m^2] about the EE origin, in {X_i}
+  Mat3 damping = Mat3::Zero();        ///< d_i [N s/m], world frame
+  Mat3 stiffness = Mat3::Zero();      ///< k_i [N/m], world frame
+  Mat3 rot_damping = Mat3::Zero();    ///< delta_i [N m s/rad], world frame
+  Mat3 rot_stiffness = Mat3::Zero();  ///< kappa_i [N m/rad], world frame
 };
 
 /// Parameters of the object, immutable.
@@ -91,12 +91,12 @@ struct CooperativeInput {
   explicit CooperativeInput(int num_arms = 0)
       : arm_wrenches(num_arms, Vec6::Zero()), arm_disturbances(num_arms, Vec6::Zero()) {}
 
-  Motion desired;                      ///< x_o^d, xd_o^d, xdd_o^d of {O} (world)
-  std::vector<Vec6> arm_wrenches;      ///< h_i^d (N): world, about grasp point i
-  Vec6 tool_wrench = Vec6::Zero();     ///< h_e: wrench the tool exerts on the environment
-                                       ///< (world, about the tool point); -h_e acts on {O}
+  Motion desired;                          ///< x_o^d, xd_o^d, xdd_o^d of {O} (world)
+  std::vector<Vec6> arm_wrenches;          ///< h_i^d (N): world, about grasp point i
+  Vec6 tool_wrench = Vec6::Zero();         ///< h_e: wrench the tool exerts on the environment
+                                           ///< (world, about the tool point); -h_e acts on {O}
   Vec6 object_disturbance = Vec6::Zero();  ///< h~_o: wrench on the object about its COM
-  std::vector<Vec6> arm_disturbances;  ///< h~_i (N): world, about grasp point i
+  std::vector<Vec6> arm_disturbances;      ///< h~_i (N): world, about grasp point i
 };
 
 /// Inputs of Eq. 13 as a function of time and object state, for the plants' integrators
@@ -108,27 +108,76 @@ using InputFunction =
 
 /// Per-arm intermediates.
 struct ArmData {
-  Vec3 p_oi = Vec3::Zero();      ///< grasp point relative to the COM, world (R_WO ^O p_oi)
-  Mat3 S_pi = Mat3::Zero();      ///< S(p_oi)
-  Mat3 J_W = Mat3::Zero();       ///< J_i in world components (R_WXi J_i R_WXi^T)
-  Motion actual;                 ///< x_i, xd_i of {X_i} by Eq. 8-9 (acceleration: Eq. 10)
-  Motion desired;                ///< x_i^d, xd_i^d, xdd_i^d by Eq. 8-10 from the desired object
-  Vec6 spring_wrench = Vec6::Zero();     ///< K_i (x_i^d - x_i): [k (p^d - p); -kappa e(q, q^d)]
-  Vec6 impedance_force = Vec6::Zero();   ///< F_i of Eq. 7 (world, about the grasp point)
-  Vec6 velocity_bias = Vec6::Zero();     ///< b_i = [w x (w x p_oi); 0] of Eq. 10
-  Vec6 gyroscopic = Vec6::Zero();        ///< [0; w x J_i w], the term Eq. 14-15 leave out
-  Vec6 grasp_wrench = Vec6::Zero();      ///< h_i (Eq. 38): EE i on the object, about grasp pt
+  Vec3 p_oi = Vec3::Zero();  ///< grasp point relative to the COM, world (R_WO ^O p_oi)
+  Mat3 S_pi = Mat3::Zero();  ///< S(p_oi)
+  Mat3 J_W = Mat3::Zero();   ///< J_i in world components (R_WXi J_i R_WXi^T)
+  Motion actual;             ///< x_i, xd_i of {X_i} by Eq. 8-9 (acceleration: Eq. 10)
+  Motion desired;            ///< x_i^d, xd_i^d, xdd_i^d by Eq. 8-10 from the desired object
+  Vec6 spring_wrench = Vec6::Zero();    ///< K_i (x_i^d - x_i): [k (p^d - p); -kappa e(q, q^d)]
+  Vec6 impedance_force = Vec6::Zero();  ///< F_i of Eq. 7 (world, about the grasp point)
+  Vec6 velocity_bias = Vec6::Zero();    ///< b_i = [w x (w x p_oi); 0] of Eq. 10
+  Vec6 gyroscopic = Vec6::Zero();       ///< [0; w x J_i w], the term Eq. 14-15 leave out
+  Vec6 grasp_wrench = Vec6::Zero();     ///< h_i (Eq. 38): EE i on the object, about grasp pt
 };
 
-/// Workspace and results of the reduced model, preallocated for the model's N.
+/// Per-model constants of one arm, derived from its parameters once (CooperativeData's
+/// constructor). A parameter that is exactly a scalar multiple of I is flagged isotropic and
+/// its scalar kept: the evaluation then uses scalar products instead of 3 x 3 ones.
+struct ArmConstants {
+  Mat3 inertia_O = Mat3::Identity();     ///< R_OXi J_i R_OXi^T: J_i in object components
+  bool isotropic_inertia = false;        ///< J_i = inertia I
+  bool isotropic_damping = false;        ///< d_i = damping I
+  bool isotropic_stiffness = false;      ///< k_i = stiffness I
+  bool isotropic_rot_damping = false;    ///< delta_i = rot_damping I
+  bool isotropic_rot_stiffness = false;  ///< kappa_i = rot_stiffness I
+  double inertia = 0.0, damping = 0.0, stiffness = 0.0, rot_damping = 0.0, rot_stiffness = 0.0;
+};
+
+/// Per-model constants of the whole system (CooperativeData's constructor).
+struct ModelConstants {
+  std::vector<ArmConstants> arms;
+  double total_mass = 0.0;                   ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
+  Vec3 mass_moment_O = Vec3::Zero();         ///< sum m_i ^O p_oi
+  Mat3 mass_second_moment_O = Mat3::Zero();  ///< sum m_i ^O p_oi ^O p_oi^T
+  Mat3 damping_sum = Mat3::Zero();           ///< sum d_i (D11, Eq. 16)
+  Mat3 rot_damping_sum = Mat3::Zero();       ///< sum delta_i (part of D22)
+  Mat3 stiffness_sum = Mat3::Zero();         ///< sum k_i (K11, Eq. 17)
+  Mat3 rot_stiffness_sum = Mat3::Zero();     ///< sum kappa_i (K22)
+  bool isotropic_object_inertia = false;     ///< J_o = object_inertia I
+  double object_inertia = 0.0;
+};
+
+/// Factorization of H (Eq. 14) that uses its block structure H = [M I, B^T; B, H22] with
+/// M = m_o + sum m_i and B = S(b), b = sum m_i p_oi: the Schur complement
+/// S = H22 - B B^T / M = H22 - (|b|^2 I - b b^T) / M (3 x 3, SPD) in L D L^T form. This is the
+/// Cholesky factorization of H in block form, at a fraction of the cost of a dense 6 x 6 one.
+struct InertiaFactorization {
+  /// Factorizes H; H must have that structure (every H of computeInertiaMatrix has).
+  void compute(const Mat6& H);
+  /// Solves H x = rhs.
+  Vec6 solve(const Vec6& rhs) const;
+
+  double mass = 1.0;           ///< M
+  Vec3 moment = Vec3::Zero();  ///< b
+  Mat3 L = Mat3::Identity();   ///< unit lower-triangular factor of S
+  Vec3 d_inv = Vec3::Ones();   ///< inverse pivots of S (1 / D)
+};
+
+/// Workspace and results of the reduced model, preallocated for the model's N. It caches
+/// per-model constants (`constants`): use it only with the model it was constructed from (or
+/// an identical copy), and construct a new one when the parameters change.
 struct CooperativeData {
   explicit CooperativeData(const CooperativeModel& model);
 
   std::vector<ArmData> arms;
-  Mat3 R_WO = Mat3::Identity();    ///< object orientation
-  Mat3 J_o_W = Mat3::Identity();   ///< J_o in world components
-  Vec3 p_ot = Vec3::Zero();        ///< tool point relative to the COM, world
-  Vec6 pose_error = Vec6::Zero();  ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
+  ModelConstants constants;                ///< derived from the model once, by the constructor
+  Mat3 R_WO = Mat3::Identity();            ///< object orientation
+  Mat3 J_o_W = Mat3::Identity();           ///< J_o in world components
+  Vec3 p_ot = Vec3::Zero();                ///< tool point relative to the COM, world
+  Vec6 pose_error = Vec6::Zero();          ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
+  Vec3 mass_moment = Vec3::Zero();         ///< sum m_i p_oi (world)
+  Mat3 mass_second_moment = Mat3::Zero();  ///< sum m_i p_oi p_oi^T (world)
+  Mat3 inertia_sum = Mat3::Zero();         ///< J_o^W + sum J_i^W (world)
 
   Mat6 H = Mat6::Zero();                   ///< Eq. 14 (with J in world components)
   Mat6 C = Mat6::Zero();                   ///< Christoffel-consistent C incl. gyroscopic terms
@@ -144,12 +193,14 @@ struct CooperativeData {
   Vec6 acceleration = Vec6::Zero();        ///< xdd_o = [a_COM; alpha] (world), Eq. 13 solved
   double storage = 0.0;                    ///< V of Eq. 27
 
-  Eigen::LLT<Mat6> llt;  ///< factorization of H, reused
+  /// Factorization of H (block form, see InertiaFactorization), computed by forwardDynamics and
+  /// reused: llt.solve(b) solves H x = b.
+  InertiaFactorization llt;
 };
 
 /// Eq. 8-10 for every arm, actual and desired (desired from input.desired by the rigid
-/// grasp); also p_oi, S_pi, J_i in world, the per-arm spring wrench and the velocity bias.
-/// Must run before the other algorithms.
+/// grasp); also p_oi, S_pi, J_i in world, the per-arm spring wrench and the velocity bias, and
+/// the sums over the arms (mass moments, inertia sum). Must run before the other algorithms.
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input);
 
