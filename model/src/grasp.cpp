@@ -8,9 +8,9 @@ namespace coop {
 // Eq. 8-10 (= Eq. 45, 50, 51 with {C} fixed in {B})
 Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
   Motion ee;
-  ee.pose = composePose(object.pose, grasp_O);                      // Eq. 8
+  ee.pose = composePose(object.pose, grasp_O);  // Eq. 8
   const Vec3 p_oi = object.pose.q * grasp_O.p;
-  ee.twist = shiftTwist(p_oi, object.twist);                         // Eq. 9
+  ee.twist = shiftTwist(p_oi, object.twist);                                     // Eq. 9
   ee.acceleration = shiftAcceleration(p_oi, object.twist, object.acceleration);  // Eq. 10
   return ee;
 }
@@ -69,8 +69,9 @@ void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, Vec
   for (int i = 0; i < n; ++i) h_stacked.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
 }
 
-void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi, const std::vector<Mat6>& weights,
-                                     const Vec6& h_o, VecX& h_stacked) {
+void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi,
+                                     const std::vector<Mat6>& weights, const Vec6& h_o,
+                                     VecX& h_stacked) {
   const int n = static_cast<int>(p_oi.size());
   assert(h_stacked.size() == 6 * n && static_cast<int>(weights.size()) == n);
   // G W^-1 G^T = sum_i G_i W_i^-1 G_i^T

@@ -11,7 +11,9 @@ Quat quatFromRpy(const Vec3& rpy_rad) {
   return qz * qy * qx;
 }
 
-Quat quatFromRpyDeg(const Vec3& rpy_deg) { return quatFromRpy(rpy_deg * (M_PI / 180.0)); }
+Quat quatFromRpyDeg(const Vec3& rpy_deg) {
+  return quatFromRpy(rpy_deg * (M_PI / 180.0));
+}
 
 Vec3 orientationError(const Quat& q, const Quat& q_d) {
   const Quat q_e = q * q_d.conjugate();
@@ -58,9 +60,8 @@ Vec6 composeTwist(const Pose& x_AB, const Vec6& V_AB, const Pose& x_BC, const Ve
 
 namespace {
 // Eq. 47 with the factor on the linear Coriolis term as a parameter: 2 holds, 1 is printed.
-Vec6 composeAccelerationImpl(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB,
-                             const Pose& x_BC, const Vec6& V_BC, const Vec6& A_BC,
-                             double coriolis_factor) {
+Vec6 composeAccelerationImpl(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB, const Pose& x_BC,
+                             const Vec6& V_BC, const Vec6& A_BC, double coriolis_factor) {
   const Mat3 R = x_AB.q.toRotationMatrix();
   const Vec3 p_bc = R * x_BC.p;
   const Vec3 w_b = V_AB.tail<3>();

@@ -41,8 +41,9 @@ void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, Vec
 /// Weighted pseudo-inverse applied to a wrench: h = W^-1 G^T (G W^-1 G^T)^-1 h_o, the
 /// minimizer of sum_i h_i^T W_i h_i subject to G h = h_o. `weights` holds the N SPD blocks W_i
 /// (6 x 6) of the block-diagonal W. With W_i = I it equals applyGraspPseudoInverse.
-void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi, const std::vector<Mat6>& weights,
-                                     const Vec6& h_o, VecX& h_stacked);
+void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi,
+                                     const std::vector<Mat6>& weights, const Vec6& h_o,
+                                     VecX& h_stacked);
 
 /// The dense pseudo-inverse G^+ (6N x 6), for tests and reports (allocates).
 MatX graspPseudoInverse(const std::vector<Vec3>& p_oi);

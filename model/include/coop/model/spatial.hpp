@@ -45,10 +45,16 @@ inline Mat3 skew(const Vec3& a) {
 }
 
 /// Quaternion from the file order [w, x, y, z] (no normalization).
-inline Quat quatFromWxyz(double w, double x, double y, double z) { return Quat(w, x, y, z); }
-inline Quat quatFromWxyz(const Vec4& wxyz) { return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]); }
+inline Quat quatFromWxyz(double w, double x, double y, double z) {
+  return Quat(w, x, y, z);
+}
+inline Quat quatFromWxyz(const Vec4& wxyz) {
+  return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
+}
 /// Quaternion to the file order [w, x, y, z].
-inline Vec4 quatToWxyz(const Quat& q) { return Vec4(q.w(), q.x(), q.y(), q.z()); }
+inline Vec4 quatToWxyz(const Quat& q) {
+  return Vec4(q.w(), q.x(), q.y(), q.z());
+}
 
 /// Roll-pitch-yaw (radians) about the fixed axes X, then Y, then Z (DESIGN §2):
 /// q = qz(yaw) (x) qy(pitch) (x) qx(roll).
