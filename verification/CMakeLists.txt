@@ -3,7 +3,8 @@
 # same checks. The libraries are always built (the CLI's `verify` needs them); the suite only
 # with COOP_BUILD_TESTS.
 
-add_library(coop_test_support STATIC support/random_system.cpp support/newton_euler.cpp)
+add_library(coop_test_support STATIC support/random_system.cpp support/newton_euler.cpp
+                                     support/finite_differences.cpp)
 target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(coop_test_support PUBLIC coop_model)
 

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "coop/model/cooperative.hpp"
+#include "finite_differences.hpp"
 #include "newton_euler.hpp"
 #include "random_system.hpp"
 
@@ -83,27 +84,6 @@ Vec3 armGyroscopicTorque(const CooperativeModel& model, const ObjectState& state
   for (const ArmParameters& arm : model.arms)
     tau += w.cross(worldInertia(state.pose.q * arm.grasp.q, arm.inertia) * w);
   return tau;
-}
-
-/// Object state moved along its own twist for time t: p + v t, exp(w t) q (exact rotation).
-ObjectState movedAlongTwist(const ObjectState& s0, double t) {
-  ObjectState s = s0;
-  const Vec3 w = s0.twist.tail<3>();
-  s.pose.p = s0.pose.p + t * s0.twist.head<3>();
-  if (w.norm() > 0.0) s.pose.q = Quat(Eigen::AngleAxisd(w.norm() * t, w.normalized())) * s0.pose.q;
-  return s;
-}
-
-/// Hdot along the motion by a fourth-order central difference (step h).
-Mat6 inertiaRate(const CooperativeModel& model, const ObjectState& state,
-                 const CooperativeInput& input, double h) {
-  CooperativeData d(model);
-  auto H_at = [&](double t) -> Mat6 {
-    computeArmKinematics(model, d, movedAlongTwist(state, t), input);
-    computeInertiaMatrix(model, d);
-    return d.H;
-  };
-  return (H_at(-2 * h) - 8.0 * H_at(-h) + 8.0 * H_at(h) - H_at(2 * h)) / (12.0 * h);
 }
 
 double relativeError(const Eigen::VectorXd& value, const Eigen::VectorXd& reference) {

@@ -12,6 +12,7 @@
 #include "coop/model/grasp.hpp"
 #include "coop/reference/reference_model.hpp"
 #include "coop/verification/checks.hpp"
+#include "finite_differences.hpp"
 #include "newton_euler.hpp"
 #include "random_system.hpp"
 #include "reference_systems.hpp"
@@ -177,31 +178,6 @@ CheckResult checkReducedVsReference(const CheckContext& context) {
 
 // ---------------------------------------------------------------------------------------
 // Eq. 15: Hdot - 2C
-
-namespace {
-
-/// Object state moved along its own twist for time t: p + v t, exp(w t) q (exact rotation).
-ObjectState movedAlongTwist(const ObjectState& s0, double t) {
-  ObjectState s = s0;
-  const Vec3 w = s0.twist.tail<3>();
-  s.pose.p = s0.pose.p + t * s0.twist.head<3>();
-  s.pose.q = integrateQuaternion(s0.pose.q, w, t);
-  return s;
-}
-
-/// Hdot along the motion by a fourth-order central difference with step h.
-Mat6 inertiaRate(const CooperativeModel& model, const ObjectState& state,
-                 const CooperativeInput& input, double h) {
-  CooperativeData d(model);
-  auto H_at = [&](double t) -> Mat6 {
-    computeArmKinematics(model, d, movedAlongTwist(state, t), input);
-    computeInertiaMatrix(model, d);
-    return d.H;
-  };
-  return (H_at(-2 * h) - 8.0 * H_at(-h) + 8.0 * H_at(h) - H_at(2 * h)) / (12.0 * h);
-}
-
-}  // namespace
 
 CheckResult checkCoriolisSkewSymmetry(const CheckContext& context) {
   CheckResult r;
