@@ -279,7 +279,7 @@ TEST_CASE("Eq. 13: forward dynamics equals the Newton-Euler solve of object + N 
   Rng rng(kSeed + 4);
   const int states_per_case = 64;  // 8 arm counts x 2 parameter kinds x 64 = 1024 states
   double worst_acc = 0.0, worst_wrench = 0.0, worst_ee = 0.0, worst_force = 0.0;
-  double worst_residual = 0.0;
+  double worst_residual = 0.0, worst_lean = 0.0, worst_free = 0.0, worst_free_vs_matrices = 0.0;
   double printed_c_aniso = 0.0, printed_c_iso = 0.0, printed_je = 0.0;
   int count = 0;
   for (int n = 1; n <= 8; ++n) {
@@ -296,6 +296,21 @@ TEST_CASE("Eq. 13: forward dynamics equals the Newton-Euler solve of object + N 
                      << ", anisotropic = " << anisotropic);
 
         const double acc = relativeError(data.acceleration, ne.object_acceleration);
+        // The lean evaluation (no arm motions, no grasp wrenches) on fresh data.
+        CooperativeData lean(model);
+        const double lean_acc =
+            relativeError(forwardAcceleration(model, lean, state, input), ne.object_acceleration);
+        worst_lean = std::max(worst_lean, lean_acc);
+        CHECK(lean_acc <= 1e-10);
+        // Without H, C, D, K: the same acceleration to rounding, and Newton-Euler's.
+        CooperativeData free(model);
+        const Vec6& free_acc = forwardAccelerationMatrixFree(model, free, state, input);
+        const double free_vs_ne = relativeError(free_acc, ne.object_acceleration);
+        const double free_vs_matrices = relativeError(free_acc, lean.acceleration);
+        worst_free = std::max(worst_free, free_vs_ne);
+        worst_free_vs_matrices = std::max(worst_free_vs_matrices, free_vs_matrices);
+        CHECK(free_vs_ne <= 1e-10);
+        CHECK(free_vs_matrices <= 1e-12);
         std::vector<Vec6> h(n), ee(n), F(n);
         for (int i = 0; i < n; ++i) {
           h[i] = data.arms[i].grasp_wrench;
@@ -341,9 +356,11 @@ TEST_CASE("Eq. 13: forward dynamics equals the Newton-Euler solve of object + N 
   CHECK(printed_je > 1e-3);       // J_e with +p_ot x (Eq. 6 as printed) is wrong
   std::cout << "[Eq. 13] reduced model vs Newton-Euler KKT at " << count
             << " random states (N = 1..8, isotropic and anisotropic):\n"
-            << "  max relative error: acceleration " << worst_acc << ", grasp wrenches "
-            << worst_wrench << ", EE accelerations " << worst_ee << ", F_i " << worst_force
-            << "; max KKT residual " << worst_residual << "\n"
+            << "  max relative error: acceleration " << worst_acc << " (forwardAcceleration "
+            << worst_lean << ", forwardAccelerationMatrixFree " << worst_free << ", "
+            << worst_free_vs_matrices << " from the matrix form), grasp wrenches " << worst_wrench
+            << ", EE accelerations " << worst_ee << ", F_i " << worst_force << "; max KKT residual "
+            << worst_residual << "\n"
             << "  with Eq. 15 as printed: max relative acceleration error " << printed_c_iso
             << " (isotropic J_i), " << printed_c_aniso << " (anisotropic J_i)\n"
             << "  with Eq. 6 as printed (+p_ot x): max relative acceleration error " << printed_je

@@ -87,8 +87,8 @@ CooperativeModel makeCooperativeModel(ObjectParameters object, std::vector<ArmPa
 //  - The sums over the arms that Eq. 14-15 need are mass moments of the grasp points, using
 //    S(p) S(p)^T = |p|^2 I - p p^T and S(p) S(w x p) = (w x p) p^T; the Christoffel rotational
 //    term, linear in J, is evaluated once for the sum of all inertias.
-//  - Eq. 13 is solved through the block structure of H (InertiaFactorization): a 3 x 3 Schur
-//    complement instead of a 6 x 6 factorization.
+//  - Eq. 13 is solved without a factorization per evaluation: H = T H^O T^T with a constant
+//    H^O (InertiaInverse), inverted once.
 
 namespace {
 
@@ -163,88 +163,115 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
     a.isotropic_stiffness = scalarMultipleOfIdentity(arm.stiffness, a.stiffness);
     a.isotropic_rot_damping = scalarMultipleOfIdentity(arm.rot_damping, a.rot_damping);
     a.isotropic_rot_stiffness = scalarMultipleOfIdentity(arm.rot_stiffness, a.rot_stiffness);
-    const Vec3 mp = arm.mass * arm.grasp.p;
+    const Vec3& p = arm.grasp.p;
+    const Vec3 mp = arm.mass * p;
     c.total_mass += arm.mass;
     c.mass_moment_O += mp;
-    c.mass_second_moment_O.noalias() += mp * arm.grasp.p.transpose();
+    c.mass_second_moment_O.noalias() += mp * p.transpose();
+    c.arm_inertia_sum_O += a.inertia_O;
+    if (a.isotropic_damping) {
+      c.damping_moment_O += a.damping * p;
+      c.damping_second_moment_O.noalias() += (a.damping * p) * p.transpose();
+      c.has_isotropic_damping = c.has_isotropic_damping || a.damping != 0.0;
+    } else {
+      c.has_anisotropic_damping = true;
+    }
+    if (a.isotropic_stiffness) {
+      c.stiffness_moment_O += a.stiffness * p;
+    } else {
+      c.has_anisotropic_stiffness = true;
+    }
     c.damping_sum += arm.damping;
     c.rot_damping_sum += arm.rot_damping;
     c.stiffness_sum += arm.stiffness;
     c.rot_stiffness_sum += arm.rot_stiffness;
   }
   // exactly symmetric, as rotateSymmetric expects
-  c.mass_second_moment_O = 0.5 * (c.mass_second_moment_O + c.mass_second_moment_O.transpose());
+  const auto symmetrize = [](Mat3& m) { m = 0.5 * (m + m.transpose()).eval(); };
+  symmetrize(c.mass_second_moment_O);
+  symmetrize(c.damping_second_moment_O);
+  symmetrize(c.arm_inertia_sum_O);
+  c.inertia_sum_O = model.object.inertia + c.arm_inertia_sum_O;
+  symmetrize(c.inertia_sum_O);
+  c.damping_inertia_O =
+      c.damping_second_moment_O.trace() * Mat3::Identity() - c.damping_second_moment_O;
+  // (H^O)^-1: Eq. 14 at R_WO = I, inverted once.
+  const ObjectState at_identity;
+  const CooperativeInput no_input(model.numArms());
+  computeArmKinematics(model, *this, at_identity, no_input);
+  computeInertiaMatrix(model, *this);
+  c.H22_O = H.block<3, 3>(3, 3);
+  const Eigen::LLT<Mat6> factorization(H);
+  llt.H_O_inverse = factorization.solve(Mat6::Identity());
+  llt.H_O_inverse = 0.5 * (llt.H_O_inverse + llt.H_O_inverse.transpose()).eval();
 }
 
-// H = [M I, B^T; B, H22], B = S(b): S = H22 - (|b|^2 I - b b^T) / M = L D L^T.
-void InertiaFactorization::compute(const Mat6& H) {
-  mass = H(0, 0);
-  moment = Vec3(H(5, 1), H(3, 2), H(4, 0));  // H21 = S(b)
-  const double inv_mass = 1.0 / mass;
-  Mat3 S = H.block<3, 3>(3, 3);
-  S.noalias() += inv_mass * moment * moment.transpose();
-  S.diagonal().array() -= inv_mass * moment.squaredNorm();
-  // L D L^T of the 3 x 3 SPD S (lower triangle used)
-  const double d0 = S(0, 0);
-  d_inv[0] = 1.0 / d0;
-  const double l10 = S(1, 0) * d_inv[0], l20 = S(2, 0) * d_inv[0];
-  const double d1 = S(1, 1) - l10 * S(1, 0);
-  d_inv[1] = 1.0 / d1;
-  const double s21 = S(2, 1) - l20 * S(1, 0);
-  const double l21 = s21 * d_inv[1];
-  const double d2 = S(2, 2) - l20 * S(2, 0) - l21 * s21;
-  d_inv[2] = 1.0 / d2;
-  L << 1.0, 0.0, 0.0, l10, 1.0, 0.0, l20, l21, 1.0;
-}
-
-// alpha = S^-1 (r2 - B r1 / M), a = (r1 - B^T alpha) / M, with B x = b x x, B^T x = -b x x.
-Vec6 InertiaFactorization::solve(const Vec6& rhs) const {
-  const double inv_mass = 1.0 / mass;
-  const Vec3 r1 = rhs.head<3>();
-  Vec3 y = rhs.tail<3>() - inv_mass * moment.cross(r1);
-  y[1] -= L(1, 0) * y[0];  // L z = y
-  y[2] -= L(2, 0) * y[0] + L(2, 1) * y[1];
-  y = y.cwiseProduct(d_inv);  // D u = z
-  y[1] -= L(2, 1) * y[2];     // L^T alpha = u
-  y[0] -= L(1, 0) * y[1] + L(2, 0) * y[2];
-  Vec6 x;
-  x.tail<3>() = y;
-  x.head<3>() = inv_mass * (r1 + moment.cross(y));
+// H^-1 b = T (H^O)^-1 T^T b, T = diag(R_WO, R_WO).
+Vec6 InertiaInverse::solve(const Vec6& b) const {
+  Vec6 b_O, x_O, x;
+  b_O.head<3>().noalias() = R_WO.transpose() * b.head<3>();
+  b_O.tail<3>().noalias() = R_WO.transpose() * b.tail<3>();
+  x_O.noalias() = H_O_inverse * b_O;
+  x.head<3>().noalias() = R_WO * x_O.head<3>();
+  x.tail<3>().noalias() = R_WO * x_O.tail<3>();
   return x;
 }
 
-// Eq. 8-10, for the actual and the desired motion of each EE.
+// Eq. 8 (grasp points of the actual and the desired object), the pose error and the sums over
+// the arms that Eq. 14-18 need.
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
   data.R_WO = state.pose.q.toRotationMatrix();
+  data.R_WOd = input.desired.pose.q.toRotationMatrix();
+  data.llt.R_WO = data.R_WO;
+  const Mat3& R = data.R_WO;
+  const Mat3& R_d = data.R_WOd;
+  data.p_ot.noalias() = R * model.object.tool.p;
+  data.pose_error = poseError(state.pose, input.desired.pose);
+  data.mass_moment.noalias() = R * c.mass_moment_O;
+  const int n = model.numArms();
+  for (int i = 0; i < n; ++i) {
+    const Vec3& p_O = model.arms[i].grasp.p;
+    data.arms[i].p_oi.noalias() = R * p_O;            // Eq. 8
+    data.arms[i].p_oi_desired.noalias() = R_d * p_O;  // Eq. 8 on the desired object
+  }
+}
+
+namespace {
+
+/// Force part of M_i a + D_i v: m_i a + d_i v (Eq. 7 with a = a_i^d, v = v_i^d - v_i; Eq. 18
+/// with a = a_i^d, v = v_i^d).
+inline Vec3 armInertiaDampingForce(const ArmParameters& arm, const ArmConstants& ac,
+                                   const Vec3& acceleration, const Vec3& velocity) {
+  return arm.mass * acceleration + apply(ac.isotropic_damping, ac.damping, arm.damping, velocity);
+}
+
+}  // namespace
+
+// Eq. 8-10 for each EE, actual and desired, and F_i of Eq. 7.
+void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
+                       const ObjectState& state, const CooperativeInput& input) {
+  const ModelConstants& c = data.constants;
   const Mat3& R = data.R_WO;
   if (c.isotropic_object_inertia) {
     data.J_o_W = c.object_inertia * Mat3::Identity();
   } else {
     rotateSymmetric(R, model.object.inertia, data.J_o_W);
   }
-  data.p_ot.noalias() = R * model.object.tool.p;
-  data.pose_error = poseError(state.pose, input.desired.pose);
-  data.mass_moment.noalias() = R * c.mass_moment_O;
-  rotateSymmetric(R, c.mass_second_moment_O, data.mass_second_moment);
-  data.inertia_sum = data.J_o_W;
   // The EE orientation error equals the object's: q_i (x) conj(q_i^d) =
   // q_o ^O q_i conj(^O q_i) conj(q_o^d) = q_o (x) conj(q_o^d), so e(q_i, q_i^d) = e(q_o, q_o^d).
   const Vec3 e_o = data.pose_error.tail<3>();
-  const Mat3 R_WOd = input.desired.pose.q.toRotationMatrix();
   const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
   const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
   const Vec3 a_d = input.desired.acceleration.head<3>();
   const Vec3 alpha_d = input.desired.acceleration.tail<3>();
-  const int n = model.numArms();
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     const ArmConstants& ac = c.arms[i];
     ArmData& a = data.arms[i];
-    a.p_oi.noalias() = R * arm.grasp.p;
-    const Vec3 p = a.p_oi;
-    a.S_pi = skew(p);
+    const Vec3& p = a.p_oi;
+    const Vec3& p_d = a.p_oi_desired;
     const Vec3 u = w.cross(p);
     a.actual.pose.p = state.pose.p + p;            // Eq. 8
     a.actual.pose.q = state.pose.q * arm.grasp.q;  // Eq. 8
@@ -256,10 +283,7 @@ void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
     } else {
       rotateSymmetric(R, ac.inertia_O, a.J_W);
     }
-    data.inertia_sum += a.J_W;
     // Eq. 8-10 on the desired object (rigidGraspMotion with R_WO^d computed once)
-    Vec3 p_d;
-    p_d.noalias() = R_WOd * arm.grasp.p;
     const Vec3 u_d = w_d.cross(p_d);
     a.desired.pose.p = input.desired.pose.p + p_d;
     a.desired.pose.q = input.desired.pose.q * arm.grasp.q;
@@ -280,12 +304,26 @@ void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
     // -kappa_i e(q_i, q_i^d)
     a.spring_wrench.tail<3>() =
         -apply(ac.isotropic_rot_stiffness, ac.rot_stiffness, arm.rot_stiffness, e_o);
+    // Eq. 7: F_i = M_i xdd_i^d + D_i (xd_i^d - xd_i) + K_i (x_i^d - x_i) + h_i^d + h~_i
+    const Vec6& h_d = input.arm_wrenches[i];
+    const Vec6& h_t = input.arm_disturbances[i];
+    a.impedance_force.head<3>() =
+        armInertiaDampingForce(arm, ac, a.desired.acceleration.head<3>(),
+                               a.desired.twist.head<3>() - a.actual.twist.head<3>()) +
+        a.spring_wrench.head<3>() + h_d.head<3>() + h_t.head<3>();
+    a.impedance_force.tail<3>() =
+        a.J_W * alpha_d +
+        apply(ac.isotropic_rot_damping, ac.rot_damping, arm.rot_damping, w_d - w) +
+        a.spring_wrench.tail<3>() + h_d.tail<3>() + h_t.tail<3>();
   }
 }
 
 // Eq. 14: H22 = J_o + sum_i (m_i S_pi S_pi^T + J_i) with S S^T = |p|^2 I - p p^T.
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data) {
-  const Mat3 H21 = skew(data.mass_moment);  // sum m_i S_pi
+  const ModelConstants& c = data.constants;
+  rotateSymmetric(data.R_WO, c.mass_second_moment_O, data.mass_second_moment);
+  rotateSymmetric(data.R_WO, c.inertia_sum_O, data.inertia_sum);  // J_i^W = R_WO J_i^O R_WO^T
+  const Mat3 H21 = skew(data.mass_moment);                        // sum m_i S_pi
   const Mat3& second = data.mass_second_moment;
   data.H.block<3, 3>(0, 0) = data.constants.total_mass * Mat3::Identity();
   data.H.block<3, 3>(3, 0) = H21;
@@ -314,94 +352,91 @@ void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeDa
                                     const ObjectState& state) {
   const Vec3 w = state.twist.tail<3>();
   const Mat3 Sw = skew(w);
+  Mat3 J_o_W;
+  rotateSymmetric(data.R_WO, model.object.inertia, J_o_W);
   data.C_as_printed.block<6, 3>(0, 0).setZero();
   data.C_as_printed.block<3, 3>(0, 3).noalias() = Sw * skew(data.mass_moment).transpose();
-  data.C_as_printed.block<3, 3>(3, 3).noalias() = Sw * data.J_o_W;  // C_o22
+  data.C_as_printed.block<3, 3>(3, 3).noalias() = Sw * J_o_W;  // C_o22
   data.C_as_printed.block<3, 3>(3, 3) += skew(data.mass_second_moment * w);
-  (void)model;
 }
 
-// Eq. 16: D11 = sum d_i, D21 = sum S_pi d_i, D22 = sum (S_pi d_i S_pi^T + delta_i); for
-// d_i = d I: S d S^T = d (|p|^2 I - p p^T) and S d = S(d p).
+// Eq. 16: D11 = sum d_i, D21 = sum S_pi d_i, D22 = sum (S_pi d_i S_pi^T + delta_i). For
+// d_i = d I: S d S^T = d (|p|^2 I - p p^T) and S d = S(d p), summed over those arms as the
+// rotated moments R_WO (sum d_i ^O p_oi) and R_WO (sum d_i ^O p_oi ^O p_oi^T) R_WO^T.
 void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
-  Mat3 D21 = Mat3::Zero(), D22 = c.rot_damping_sum;
-  Vec3 dp_sum = Vec3::Zero();
-  double dpp_sum = 0.0;
-  for (int i = 0; i < model.numArms(); ++i) {
-    const ArmConstants& ac = c.arms[i];
-    const Vec3& p = data.arms[i].p_oi;
-    if (ac.isotropic_damping) {
-      const Vec3 dp = ac.damping * p;
-      dp_sum += dp;
-      dpp_sum += dp.dot(p);
-      D22.noalias() -= dp * p.transpose();
-    } else {
+  Mat3 D21, D22 = c.rot_damping_sum;
+  if (c.has_isotropic_damping) {
+    const Vec3 moment = data.R_WO * c.damping_moment_O;
+    Mat3 second;
+    rotateSymmetric(data.R_WO, c.damping_second_moment_O, second);
+    D21 = skew(moment);
+    D22 -= second;
+    D22.diagonal().array() += second.trace();
+  } else {
+    D21.setZero();
+  }
+  if (c.has_anisotropic_damping) {
+    for (int i = 0; i < model.numArms(); ++i) {
+      if (c.arms[i].isotropic_damping) continue;
+      const Vec3& p = data.arms[i].p_oi;
       const Mat3 Sd = skewTimes(p, model.arms[i].damping);  // S_pi d_i
       D21 += Sd;
       // S d S^T = S (S d)^T (d symmetric): column j is p x (row j of S d)
       D22 += skewTimes(p, Sd.transpose());
     }
   }
-  D21 += skew(dp_sum);
-  D22.diagonal().array() += dpp_sum;
   data.D.block<3, 3>(0, 0) = c.damping_sum;
   data.D.block<3, 3>(3, 0) = D21;
   data.D.block<3, 3>(0, 3) = D21.transpose();
   data.D.block<3, 3>(3, 3) = D22;
 }
 
-// Eq. 17: K = [sum k_i, 0; sum S_pi k_i, sum kappa_i]; S_pi k_i = S(k_i p_oi) for k_i = k I.
+// Eq. 17: K = [sum k_i, 0; sum S_pi k_i, sum kappa_i]; S_pi k_i = S(k_i p_oi) for k_i = k I,
+// summed over those arms as S(R_WO sum k_i ^O p_oi).
 void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
-  Mat3 K21 = Mat3::Zero();
-  Vec3 kp_sum = Vec3::Zero();
-  for (int i = 0; i < model.numArms(); ++i) {
-    const ArmConstants& ac = c.arms[i];
-    const Vec3& p = data.arms[i].p_oi;
-    if (ac.isotropic_stiffness) {
-      kp_sum += ac.stiffness * p;
-    } else {
-      K21 += skewTimes(p, model.arms[i].stiffness);
+  Mat3 K21 = skew(data.R_WO * c.stiffness_moment_O);
+  if (c.has_anisotropic_stiffness) {
+    for (int i = 0; i < model.numArms(); ++i) {
+      if (c.arms[i].isotropic_stiffness) continue;
+      K21 += skewTimes(data.arms[i].p_oi, model.arms[i].stiffness);
     }
   }
-  K21 += skew(kp_sum);
   data.K.block<3, 3>(0, 0) = c.stiffness_sum;
   data.K.block<3, 3>(0, 3).setZero();
   data.K.block<3, 3>(3, 0) = K21;
   data.K.block<3, 3>(3, 3) = c.rot_stiffness_sum;
 }
 
-// Eq. 18-21, h_g, J_e^T h_e (Eq. 5-6), and F_i of Eq. 7.
+// Eq. 18-21, h_g and J_e^T h_e (Eq. 5-6).
 void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
   Vec3 f_xd = Vec3::Zero(), t_xd = Vec3::Zero(), f_r = Vec3::Zero(), t_r = Vec3::Zero();
   Vec3 f_od = Vec3::Zero(), t_od = Vec3::Zero();
   Vec3 f_xt = input.object_disturbance.head<3>(), t_xt = input.object_disturbance.tail<3>();
-  const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
-  const Vec3 w_d = input.desired.twist.tail<3>();
+  const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
+  const Vec3 a_d = input.desired.acceleration.head<3>();
+  const Vec3 alpha_d = input.desired.acceleration.tail<3>();
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     const ArmConstants& ac = c.arms[i];
-    ArmData& a = data.arms[i];
+    const ArmData& a = data.arms[i];
     const Vec3& p = a.p_oi;
+    const Vec3& p_d = a.p_oi_desired;
     // Eq. 18: sum_i [m, 0; S m, J] xdd_i^d + [d, 0; S d, delta] xd_i^d, i.e. the wrench
-    // M_i xdd_i^d + D_i xd_i^d shifted from the grasp point to the COM.
-    const Vec3 v_di = a.desired.twist.head<3>();
-    const Vec3 f_m = arm.mass * a.desired.acceleration.head<3>() +
-                     apply(ac.isotropic_damping, ac.damping, arm.damping, v_di);
-    const Vec3 alpha_d = a.desired.acceleration.tail<3>();
-    const Vec3 J_alpha = ac.isotropic_inertia ? Vec3(ac.inertia * alpha_d) : Vec3(a.J_W * alpha_d);
-    const Vec3 t_m =
-        J_alpha + apply(ac.isotropic_rot_damping, ac.rot_damping, arm.rot_damping, w_d);
+    // M_i xdd_i^d + D_i xd_i^d shifted from the grasp point to the COM, with xd_i^d, xdd_i^d
+    // of Eq. 9-10 on the desired object. Its torque part sum J_i alpha^d + delta_i w^d is
+    // added below, for all arms at once.
+    const Vec3 u_d = w_d.cross(p_d);
+    const Vec3 f_m =
+        armInertiaDampingForce(arm, ac, a_d + alpha_d.cross(p_d) + w_d.cross(u_d), v_d + u_d);
     f_xd += f_m;
-    t_xd += t_m + p.cross(f_m);
-    // Eq. 19: sum_i [k, 0; S k, kappa] (x_oi - x_oi^d) with x_oi - x_oi^d = p_oi - p_oi^d
-    // (p_oi^d = p_i^d - p_o^d). The orientation part e(q_i, q_i^d) - e(q_o, q_o^d) is zero
-    // (see computeArmKinematics).
-    const Vec3 dp_oi = p - (a.desired.pose.p - input.desired.pose.p);
-    const Vec3 f_k = apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, dp_oi);
+    t_xd += p.cross(f_m);
+    // Eq. 19: sum_i [k, 0; S k, kappa] (x_oi - x_oi^d) with x_oi - x_oi^d = p_oi - p_oi^d. The
+    // orientation part e(q_i, q_i^d) - e(q_o, q_o^d) is zero (see computeArmMotions).
+    const Vec3 f_k = apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, p - p_d);
     f_r += f_k;
     t_r += p.cross(f_k);
     // Eq. 20 and 21
@@ -411,14 +446,11 @@ void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
     t_od += h_d.tail<3>() + p.cross(h_d.head<3>());
     f_xt += h_t.head<3>();
     t_xt += h_t.tail<3>() + p.cross(h_t.head<3>());
-    // Eq. 7: F_i = M_i xdd_i^d + D_i (xd_i^d - xd_i) + K_i (x_i^d - x_i) + h_i^d + h~_i
-    a.impedance_force.head<3>() =
-        f_m + a.spring_wrench.head<3>() + h_d.head<3>() + h_t.head<3>() -
-        apply(ac.isotropic_damping, ac.damping, arm.damping, a.actual.twist.head<3>());
-    a.impedance_force.tail<3>() =
-        t_m + a.spring_wrench.tail<3>() + h_d.tail<3>() + h_t.tail<3>() -
-        apply(ac.isotropic_rot_damping, ac.rot_damping, arm.rot_damping, w);
   }
+  // sum J_i^W alpha^d = R_WO (sum J_i^O) R_WO^T alpha^d
+  const Vec3 alpha_d_O = data.R_WO.transpose() * alpha_d;
+  data.arm_inertia_torque.noalias() = data.R_WO * (c.arm_inertia_sum_O * alpha_d_O);
+  t_xd += data.arm_inertia_torque + c.rot_damping_sum * w_d;
   data.h_xd << f_xd, t_xd;
   data.h_r << f_r, t_r;
   data.h_od << f_od, t_od;
@@ -426,17 +458,97 @@ void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
   data.h_g.head<3>() = -model.object.mass * model.gravity;
   data.h_g.tail<3>().setZero();
   data.tool_wrench_on_com = shiftWrench(data.p_ot, input.tool_wrench);  // J_e^T h_e
-  (void)v;
+  (void)state;
 }
 
-void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
-                         const ObjectState& state, const CooperativeInput& input) {
+namespace {
+
+void computeEquation13Terms(const CooperativeModel& model, CooperativeData& data,
+                            const ObjectState& state, const CooperativeInput& input) {
   computeArmKinematics(model, data, state, input);
   computeInertiaMatrix(model, data);
   computeCoriolisMatrix(model, data, state);
   computeDampingMatrix(model, data);
   computeStiffnessMatrix(model, data);
   computeInputWrenches(model, data, state, input);
+}
+
+// Eq. 13 solved for xdd_o = H^-1 (h_x^d - h_r + h_o^d - J_e^T h_e + h~_x - h_g - C xd - D xd
+// - K (x_o - x_o^d)).
+const Vec6& solveEquation13(CooperativeData& data, const ObjectState& state) {
+  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde - data.h_g;
+  rhs.noalias() -= data.C.rightCols<3>() * state.twist.tail<3>();  // C has zero left columns
+  rhs.noalias() -= data.D * state.twist;
+  // K = [K11, 0; K21, K22]
+  rhs.head<3>().noalias() -= data.K.block<3, 3>(0, 0) * data.pose_error.head<3>();
+  rhs.tail<3>().noalias() -= data.K.block<3, 3>(3, 0) * data.pose_error.head<3>();
+  rhs.tail<3>().noalias() -= data.K.block<3, 3>(3, 3) * data.pose_error.tail<3>();
+  data.acceleration = data.llt.solve(rhs);
+  return data.acceleration;
+}
+
+}  // namespace
+
+void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
+                         const ObjectState& state, const CooperativeInput& input) {
+  computeEquation13Terms(model, data, state, input);
+  computeArmMotions(model, data, state, input);
+}
+
+const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
+                                const ObjectState& state, const CooperativeInput& input) {
+  computeEquation13Terms(model, data, state, input);
+  return solveEquation13(data, state);
+}
+
+// Eq. 13 with C xd, D xd and K (x_o - x_o^d) as wrenches:
+//  C xd = [C12 w; C22 w] = [w x (w x b); w x ((J - P) w)] = [w x (w x b); w x (H22 w)]
+//    (w x (tr(P) w) = 0), b = sum m_i p_oi, H22 = R_WO H22^O R_WO^T;
+//  D xd = sum_i A_i^T diag(d_i, delta_i) A_i xd = [sum d_i v_i; sum p_oi x d_i v_i + delta w],
+//    v_i = v + w x p_oi; over the isotropic d_i: sum d_i (w x p_oi) = w x m_d,
+//    sum d_i p_oi x v_i = m_d x v + R_WO D^O R_WO^T w, m_d = R_WO sum d_i ^O p_oi,
+//    D^O = sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T);
+//  K e = [K11 e_p; sum p_oi x k_i e_p + K22 e_o], over the isotropic k_i: (R_WO s_k) x e_p.
+const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, CooperativeData& data,
+                                          const ObjectState& state, const CooperativeInput& input) {
+  const ModelConstants& c = data.constants;
+  computeArmKinematics(model, data, state, input);
+  computeInputWrenches(model, data, state, input);
+  const Mat3& R = data.R_WO;
+  const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
+  const Vec3 w_O = R.transpose() * w;
+  const Vec3 e_p = data.pose_error.head<3>(), e_o = data.pose_error.tail<3>();
+  // C xd
+  Vec3 f = w.cross(w.cross(data.mass_moment));
+  Vec3 t = w.cross(R * (c.H22_O * w_O));
+  // D xd
+  f += c.damping_sum * v;
+  t += c.rot_damping_sum * w;
+  if (c.has_isotropic_damping) {
+    const Vec3 m_d = R * c.damping_moment_O;
+    f += w.cross(m_d);
+    t += m_d.cross(v) + R * (c.damping_inertia_O * w_O);
+  }
+  // K e
+  f += c.stiffness_sum * e_p;
+  t += (R * c.stiffness_moment_O).cross(e_p) + c.rot_stiffness_sum * e_o;
+  if (c.has_anisotropic_damping || c.has_anisotropic_stiffness) {
+    for (int i = 0; i < model.numArms(); ++i) {
+      const ArmConstants& ac = c.arms[i];
+      const Vec3& p = data.arms[i].p_oi;
+      if (!ac.isotropic_damping) {
+        const Vec3 u = model.arms[i].damping * w.cross(p);  // d_i (v_i - v)
+        f += u;
+        t += p.cross(u + model.arms[i].damping * v);
+      }
+      if (!ac.isotropic_stiffness) t += p.cross(model.arms[i].stiffness * e_p);
+    }
+  }
+  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde - data.h_g;
+  rhs.head<3>() -= f;
+  rhs.tail<3>() -= t;
+  data.acceleration = data.llt.solve(rhs);
+  return data.acceleration;
 }
 
 // Eq. 38 with Eq. 10: h_i = F_i - M_i (A_i xdd_o + b_i) - [0; w x J_i w].
@@ -457,19 +569,10 @@ void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
   (void)state;
 }
 
-// Eq. 13 solved for xdd_o.
 const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input) {
   computeReducedModel(model, data, state, input);
-  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde - data.h_g;
-  rhs.noalias() -= data.C.rightCols<3>() * state.twist.tail<3>();  // C has zero left columns
-  rhs.noalias() -= data.D * state.twist;
-  // K = [K11, 0; K21, K22]
-  rhs.head<3>().noalias() -= data.K.block<3, 3>(0, 0) * data.pose_error.head<3>();
-  rhs.tail<3>().noalias() -= data.K.block<3, 3>(3, 0) * data.pose_error.head<3>();
-  rhs.tail<3>().noalias() -= data.K.block<3, 3>(3, 3) * data.pose_error.tail<3>();
-  data.llt.compute(data.H);
-  data.acceleration = data.llt.solve(rhs);
+  solveEquation13(data, state);
   computeGraspWrenches(model, data, state, data.acceleration);
   return data.acceleration;
 }

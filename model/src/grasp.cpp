@@ -1,6 +1,7 @@
 #include "coop/model/grasp.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cassert>
 
 namespace coop {
@@ -8,9 +9,10 @@ namespace coop {
 // Eq. 8-10 (= Eq. 45, 50, 51 with {C} fixed in {B})
 Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
   Motion ee;
-  ee.pose = composePose(object.pose, grasp_O);  // Eq. 8
   const Vec3 p_oi = object.pose.q * grasp_O.p;
-  ee.twist = shiftTwist(p_oi, object.twist);                                     // Eq. 9
+  ee.pose.p = object.pose.p + p_oi;           // Eq. 8 (composePose, Eq. 45, with p_oi kept)
+  ee.pose.q = object.pose.q * grasp_O.q;      // Eq. 8
+  ee.twist = shiftTwist(p_oi, object.twist);  // Eq. 9
   ee.acceleration = shiftAcceleration(p_oi, object.twist, object.acceleration);  // Eq. 10
   return ee;
 }
@@ -49,23 +51,31 @@ Vec6 graspBlockTransposeTimes(const Vec3& p_oi, const Vec6& y) {
 }
 }  // namespace
 
-// Eq. 23, G^+ = G^T (G G^T)^-1 with G G^T = sum_i G_i G_i^T
+// Eq. 23, G^+ = G^T (G G^T)^-1 with G G^T = sum_i G_i G_i^T = [n I, S(c)^T; S(c), E],
+// c = sum p_oi, E = n I + sum S_i S_i^T = n I + sum (|p_oi|^2 I - p_oi p_oi^T), solved through
+// the Schur complement of its upper-left block: Z = E - S(c) S(c)^T / n (3 x 3, SPD).
 void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, VecX& h_stacked) {
   const int n = static_cast<int>(p_oi.size());
   assert(h_stacked.size() == 6 * n);
-  Mat3 sum_S = Mat3::Zero();
-  Mat3 sum_SSt = Mat3::Zero();
+  const double inv_n = 1.0 / n;
+  Vec3 c = Vec3::Zero();
+  Mat3 Z = Mat3::Zero();
+  double squared = 0.0;
   for (const Vec3& p : p_oi) {
-    const Mat3 S = skew(p);
-    sum_S += S;
-    sum_SSt.noalias() += S * S.transpose();
+    c += p;
+    squared += p.squaredNorm();
+    Z.noalias() -= p * p.transpose();
   }
-  Mat6 GGt;
-  GGt.block<3, 3>(0, 0) = n * Mat3::Identity();
-  GGt.block<3, 3>(0, 3) = sum_S.transpose();
-  GGt.block<3, 3>(3, 0) = sum_S;
-  GGt.block<3, 3>(3, 3) = sum_SSt + n * Mat3::Identity();
-  const Vec6 y = Eigen::LLT<Mat6>(GGt).solve(h_o);
+  // Z = E - (|c|^2 I - c c^T) / n
+  Z.noalias() += inv_n * c * c.transpose();
+  Z.diagonal().array() += n + squared - inv_n * c.squaredNorm();
+  // [n I, -S(c); S(c), E] [y_f; y_t] = [h_f; h_t]: y_t = Z^-1 (h_t - c x h_f / n),
+  // y_f = (h_f + c x y_t) / n.
+  Vec6 y;
+  // Z = n I + sum S(p_oi - c/n) S(p_oi - c/n)^T (parallel axes) >= n I, well conditioned: its
+  // closed-form (cofactor) inverse is accurate and cheaper than a factorization.
+  y.tail<3>().noalias() = Z.inverse() * (h_o.tail<3>() - inv_n * c.cross(h_o.head<3>()));
+  y.head<3>() = inv_n * (h_o.head<3>() + c.cross(y.tail<3>()));
   for (int i = 0; i < n; ++i) h_stacked.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
 }
 

@@ -15,29 +15,33 @@ Quat quatFromRpyDeg(const Vec3& rpy_deg) {
   return quatFromRpy(rpy_deg * (M_PI / 180.0));
 }
 
-Vec3 orientationError(const Quat& q, const Quat& q_d) {
-  const Quat q_e = q * q_d.conjugate();
-  const double sign = q_e.w() < 0.0 ? -1.0 : 1.0;
-  return 2.0 * sign * q_e.vec();
-}
-
 double rotationalSpringPotential(double kappa, const Quat& q, const Quat& q_d) {
   const Quat q_e = q * q_d.conjugate();
   return 4.0 * kappa * (1.0 - std::abs(q_e.w()));
 }
 
-Vec6 poseError(const Pose& x, const Pose& x_d) {
-  Vec6 e;
-  e.head<3>() = x.p - x_d.p;
-  e.tail<3>() = orientationError(x.q, x_d.q);
-  return e;
-}
-
+// dq = [cos(theta/2); sin(theta/2) w/|w|], theta = |w| dt; below theta/2 = 1e-2 cos and
+// sin(x)/x from their series (terms to x^8 and x^6: truncation below 1e-21, so the same to
+// rounding, without the two library calls).
 Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt) {
-  const double angle = w_world.norm() * dt;
-  if (angle == 0.0) return q;
-  const Quat dq(Eigen::AngleAxisd(angle, w_world.normalized()));
-  return (dq * q).normalized();
+  const double x2 = 0.25 * dt * dt * w_world.squaredNorm();  // half^2
+  if (x2 == 0.0) return q;
+  double c, s_over_speed;  // cos(half), sin(half) / speed
+  if (x2 < 1e-4) {
+    c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
+    s_over_speed = 0.5 * dt * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+  } else {
+    const double speed = w_world.norm(), half = 0.5 * speed * dt;
+    c = std::cos(half);
+    s_over_speed = std::sin(half) / speed;
+  }
+  // dq (x) q = (c q_w - u . q_v, c q_v + q_w u + u x q_v), u = sin(half) w/|w|, in scalars
+  const double ux = s_over_speed * w_world.x(), uy = s_over_speed * w_world.y(),
+               uz = s_over_speed * w_world.z();
+  const double qw = q.w(), qx = q.x(), qy = q.y(), qz = q.z();
+  return normalizedQuaternion(
+      Quat(c * qw - (ux * qx + uy * qy + uz * qz), c * qx + qw * ux + (uy * qz - uz * qy),
+           c * qy + qw * uy + (uz * qx - ux * qz), c * qz + qw * uz + (ux * qy - uy * qx)));
 }
 
 // Eq. 45
@@ -94,40 +98,6 @@ Motion composeMotion(const Motion& M_AB, const Motion& M_BC) {
   M_AC.acceleration = composeAcceleration(M_AB.pose, M_AB.twist, M_AB.acceleration, M_BC.pose,
                                           M_BC.twist, M_BC.acceleration);
   return M_AC;
-}
-
-// Eq. 48-49
-Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B) {
-  const Mat3 R = q_AB.toRotationMatrix();
-  Vec6 v_A;
-  v_A.head<3>() = R * v_B.head<3>();
-  v_A.tail<3>() = R * v_B.tail<3>();
-  return v_A;
-}
-
-Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
-  const Mat3 Rt = q_AB.toRotationMatrix().transpose();
-  Vec6 v_B;
-  v_B.head<3>() = Rt * v_A.head<3>();
-  v_B.tail<3>() = Rt * v_A.tail<3>();
-  return v_B;
-}
-
-// Eq. 50
-Vec6 shiftTwist(const Vec3& p_bc, const Vec6& V_AB) {
-  Vec6 V_AC;
-  V_AC.head<3>() = V_AB.head<3>() + V_AB.tail<3>().cross(p_bc);
-  V_AC.tail<3>() = V_AB.tail<3>();
-  return V_AC;
-}
-
-// Eq. 51
-Vec6 shiftAcceleration(const Vec3& p_bc, const Vec6& V_AB, const Vec6& A_AB) {
-  const Vec3 w_b = V_AB.tail<3>();
-  Vec6 A_AC;
-  A_AC.head<3>() = A_AB.head<3>() + A_AB.tail<3>().cross(p_bc) + w_b.cross(w_b.cross(p_bc));
-  A_AC.tail<3>() = A_AB.tail<3>();
-  return A_AC;
 }
 
 }  // namespace coop

@@ -90,5 +90,16 @@ TEST_CASE("One forwardDynamics evaluation for N = 3 performs no heap allocation"
     CHECK(many.c == 0);
     CHECK(many.cxx == 0);
     CHECK(std::isfinite(checksum));
+
+    // The lean evaluation an integrator calls, on fresh data.
+    CooperativeData lean(model);
+    before = allocationCount();
+    for (int k = 0; k < 50; ++k)
+      checksum += forwardAcceleration(model, lean, states[k], inputs[k]).sum() +
+                  forwardAccelerationMatrixFree(model, lean, states[k], inputs[k]).sum();
+    const AllocationCount lean_count = allocationsSince(before);
+    CHECK(lean_count.c == 0);
+    CHECK(lean_count.cxx == 0);
+    CHECK(std::isfinite(checksum));
   }
 }

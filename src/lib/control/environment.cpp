@@ -18,37 +18,55 @@ void validate(const PeelingEnvironmentParameters& p) {
     throw std::invalid_argument("environment.surface: needs a finite position and unit quaternion");
 }
 
+namespace {
+/// ^C y of the tool point, clipped at 0: the depth below the surface; y_WC = R_WC e_y.
+double depthBelowSurface(const Vec3& y_WC, const Vec3& p_WC, const Vec3& p_Wt) {
+  return std::max(0.0, y_WC.dot(p_Wt - p_WC));
+}
+}  // namespace
+
 double depthOfCut(const PeelingEnvironmentParameters& p, const Vec3& p_Wt) {
-  const Vec3 p_Ct = p.surface.q.conjugate() * (p_Wt - p.surface.p);
-  return std::max(0.0, p_Ct.y());
+  return depthBelowSurface(p.surface.q * Vec3::UnitY(), p.surface.p, p_Wt);
 }
 
+PeelingEnvironment::PeelingEnvironment(const PeelingEnvironmentParameters& parameters)
+    : parameters_(parameters), R_WC_(parameters.surface.q.toRotationMatrix()) {}
+
 // Eq. 36 (DESIGN §6)
+Vec6 PeelingEnvironment::toolWrench(const Pose& tool_W, const Vec6& tool_twist_W) const {
+  const PeelingEnvironmentParameters& p = parameters_;
+  Vec6 h_e = Vec6::Zero();
+  const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, tool_W.p);
+  if (d_m == 0.0) return h_e;
+  const Vec3 v = tool_twist_W.head<3>();
+  const double vx_C = R_WC_.col(0).dot(v), vz_C = R_WC_.col(2).dot(v);  // tangential, in {C}
+  const double speed = std::sqrt(vx_C * vx_C + vz_C * vz_C);
+  // On the tool, in {C}:
+  const Vec3 force_on_tool_C(-p.force_coefficient * d_m * vx_C, -p.normal_coefficient * d_m * speed,
+                             -p.force_coefficient * d_m * vz_C);
+  const double torque_on_tool_C_y = -p.torque_coefficient * d_m * speed;  // about ^C y only
+  // h_e = -(wrench on the tool), world components.
+  h_e.head<3>().noalias() = -(R_WC_ * force_on_tool_C);
+  h_e.tail<3>() = -torque_on_tool_C_y * R_WC_.col(1);
+  return h_e;
+}
+
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W,
                        const Vec6& tool_twist_W) {
-  const double d_m = depthOfCut(p, tool_W.p);
-  Vec6 h_e = Vec6::Zero();
-  if (d_m == 0.0) return h_e;
-  const Vec3 v_C = p.surface.q.conjugate() * tool_twist_W.head<3>();
-  const Vec3 v_tan_C(v_C.x(), 0.0, v_C.z());
-  const double speed = v_tan_C.norm();
-  // On the tool, in {C}:
-  Vec3 force_on_tool_C = -p.force_coefficient * d_m * v_tan_C;
-  force_on_tool_C.y() -= p.normal_coefficient * d_m * speed;
-  const Vec3 torque_on_tool_C(0.0, -p.torque_coefficient * d_m * speed, 0.0);
-  // h_e = -(wrench on the tool), world components.
-  h_e.head<3>() = -(p.surface.q * force_on_tool_C);
-  h_e.tail<3>() = -(p.surface.q * torque_on_tool_C);
-  return h_e;
+  return PeelingEnvironment(p).toolWrench(tool_W, tool_twist_W);
 }
 
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W) {
   Motion m_C;
   const Quat q_CW = x_WC.q.conjugate();
-  m_C.pose.p = q_CW * (motion_W.pose.p - x_WC.p);
+  const Mat3 R_CW = q_CW.toRotationMatrix();
+  m_C.pose.p.noalias() = R_CW * (motion_W.pose.p - x_WC.p);
   m_C.pose.q = q_CW * motion_W.pose.q;
-  m_C.twist = unrotateSpatial(x_WC.q, motion_W.twist);                // Eq. 48 inverted
-  m_C.acceleration = unrotateSpatial(x_WC.q, motion_W.acceleration);  // Eq. 49 inverted
+  // Eq. 48-49 inverted (unrotateSpatial, with R_CW formed once)
+  m_C.twist.head<3>().noalias() = R_CW * motion_W.twist.head<3>();
+  m_C.twist.tail<3>().noalias() = R_CW * motion_W.twist.tail<3>();
+  m_C.acceleration.head<3>().noalias() = R_CW * motion_W.acceleration.head<3>();
+  m_C.acceleration.tail<3>().noalias() = R_CW * motion_W.acceleration.tail<3>();
   return m_C;
 }
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "coop/sim/plant.hpp"
 
@@ -13,13 +14,95 @@ const char* plantName(PlantKind kind) {
   return kind == PlantKind::Reduced ? "reduced" : "reference";
 }
 
-struct ReducedPlant::Stepper {
-  using Dopri5 = odeint::runge_kutta_dopri5<StateVector>;
-  using Controlled = odeint::controlled_runge_kutta<Dopri5>;
-  explicit Stepper(const ReducedPlantOptions& o)
-      : controlled(odeint::make_controlled(o.absolute_tolerance, o.relative_tolerance, Dopri5())) {}
-  Controlled controlled;
+const char* stepperName(ReducedStepper stepper) {
+  switch (stepper) {
+    case ReducedStepper::Dopri5:
+      return "dopri5";
+    case ReducedStepper::CashKarp54:
+      return "cash_karp54";
+    case ReducedStepper::BogackiShampine32:
+      return "bogacki_shampine32";
+    case ReducedStepper::ShuOsher32:
+      return "shu_osher32";
+  }
+  return "?";
+}
+
+namespace {
+
+using StateVector = ReducedPlant::StateVector;
+
+/// Bogacki-Shampine 3(2) (Bogacki & Shampine 1989): c = [0, 1/2, 3/4, 1], a = [1/2; 0, 3/4;
+/// 2/9, 1/3, 4/9], b = [2/9, 1/3, 4/9, 0], embedded 2nd order b* = [7/24, 1/4, 1/3, 1/8]; odeint
+/// takes the error weights b - b*.
+class BogackiShampine32 : public odeint::explicit_error_generic_rk<4, 3, 3, 2, StateVector, double,
+                                                                   StateVector, double> {
+ public:
+  using Base =
+      odeint::explicit_error_generic_rk<4, 3, 3, 2, StateVector, double, StateVector, double>;
+  BogackiShampine32()
+      : Base(boost::fusion::make_vector(boost::array<double, 1>{{1.0 / 2.0}},
+                                        boost::array<double, 2>{{0.0, 3.0 / 4.0}},
+                                        boost::array<double, 3>{{2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0}}),
+             boost::array<double, 4>{{2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0}},
+             boost::array<double, 4>{{2.0 / 9.0 - 7.0 / 24.0, 1.0 / 3.0 - 1.0 / 4.0,
+                                      4.0 / 9.0 - 1.0 / 3.0, -1.0 / 8.0}},
+             boost::array<double, 4>{{0.0, 1.0 / 2.0, 3.0 / 4.0, 1.0}}) {}
 };
+
+/// Shu-Osher's three-stage third-order Runge-Kutta (SSPRK3) with the trapezoidal (Heun)
+/// second-order solution of its first two stages embedded: c = [0, 1, 1/2], a = [1; 1/4, 1/4],
+/// b = [1/6, 1/6, 2/3], b* = [1/2, 1/2, 0]; odeint takes b - b*.
+class ShuOsher32 : public odeint::explicit_error_generic_rk<3, 3, 3, 2, StateVector, double,
+                                                            StateVector, double> {
+ public:
+  using Base =
+      odeint::explicit_error_generic_rk<3, 3, 3, 2, StateVector, double, StateVector, double>;
+  ShuOsher32()
+      : Base(boost::fusion::make_vector(boost::array<double, 1>{{1.0}},
+                                        boost::array<double, 2>{{0.25, 0.25}}),
+             boost::array<double, 3>{{1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0}},
+             boost::array<double, 3>{{1.0 / 6.0 - 0.5, 1.0 / 6.0 - 0.5, 2.0 / 3.0}},
+             boost::array<double, 3>{{0.0, 1.0, 0.5}}) {}
+};
+
+template <class ErrorStepper>
+odeint::controlled_runge_kutta<ErrorStepper> makeControlled(const ReducedPlantOptions& o) {
+  using Controlled = odeint::controlled_runge_kutta<ErrorStepper>;
+  return Controlled(
+      typename Controlled::error_checker_type(o.absolute_tolerance, o.relative_tolerance),
+      typename Controlled::step_adjuster_type(), ErrorStepper());
+}
+
+}  // namespace
+
+// Odeint's controlled steppers copy their stepper, whose stage buffers are not yet
+// initialized (they are written before they are read): GCC 12 warns falsely there.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+struct ReducedPlant::Stepper {
+  using Dopri5 = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateVector>>;
+  using CashKarp54 = odeint::controlled_runge_kutta<odeint::runge_kutta_cash_karp54<StateVector>>;
+  using BogackiShampine = odeint::controlled_runge_kutta<BogackiShampine32>;
+  using ShuOsher = odeint::controlled_runge_kutta<ShuOsher32>;
+  using Variant = std::variant<Dopri5, CashKarp54, BogackiShampine, ShuOsher>;
+  static Variant make(const ReducedPlantOptions& o) {
+    switch (o.stepper) {
+      case ReducedStepper::ShuOsher32:
+        return makeControlled<ShuOsher32>(o);
+      case ReducedStepper::CashKarp54:
+        return makeControlled<odeint::runge_kutta_cash_karp54<StateVector>>(o);
+      case ReducedStepper::BogackiShampine32:
+        return makeControlled<BogackiShampine32>(o);
+      case ReducedStepper::Dopri5:
+        break;
+    }
+    return makeControlled<odeint::runge_kutta_dopri5<StateVector>>(o);
+  }
+  explicit Stepper(const ReducedPlantOptions& o) : controlled(make(o)) {}
+  Variant controlled;
+};
+#pragma GCC diagnostic pop
 
 ReducedPlant::ReducedPlant(const CooperativeModel& model, const ReducedPlantOptions& options)
     : model_(model),
@@ -44,7 +127,7 @@ namespace {
 ObjectState unpack(const ReducedPlant::StateVector& x) {
   ObjectState s;
   s.pose.p = Vec3(x[0], x[1], x[2]);
-  s.pose.q = Quat(x[3], x[4], x[5], x[6]).normalized();
+  s.pose.q = normalizedQuaternion(Quat(x[3], x[4], x[5], x[6]));
   for (int j = 0; j < 6; ++j) s.twist[j] = x[7 + j];
   return s;
 }
@@ -72,7 +155,6 @@ void ReducedPlant::initialize(double t0, const ObjectState& state) {
   t_ = t0;
   dt_ = options_.initial_step;
   evaluations_ = 0;
-  stepper_->controlled.reset();
 }
 
 // State derivative: [v; qdot; a; alpha] with qdot = 1/2 [0; w] (x) q and [a; alpha] of Eq. 13.
@@ -80,7 +162,7 @@ void ReducedPlant::derivative(const StateVector& x, StateVector& dxdt, double t)
   ++evaluations_;
   const ObjectState s = unpack(x);
   inputs_(t, s, input_);
-  const Vec6& acc = forwardDynamics(model_, data_, s, input_);
+  const Vec6& acc = forwardAccelerationMatrixFree(model_, data_, s, input_);
   const double qw = x[3], qx = x[4], qy = x[5], qz = x[6];
   const double wx = x[10], wy = x[11], wz = x[12];
   dxdt[0] = x[7];
@@ -96,35 +178,39 @@ void ReducedPlant::derivative(const StateVector& x, StateVector& dxdt, double t)
 void ReducedPlant::advanceTo(double t_end) {
   if (t_end < t_) throw std::logic_error("ReducedPlant::advanceTo: time goes backwards");
   if (t_end == t_) return;
-  // The inputs may have jumped at t_: the FSAL derivative is re-evaluated.
-  stepper_->controlled.reset();
   auto system = [this](const StateVector& x, StateVector& dxdt, double t) {
     derivative(x, dxdt, t);
   };
   double t = t_;
   double dt = dt_;
-  int rejected_in_a_row = 0;
-  while (t < t_end) {
-    const double remaining = t_end - t;
-    const bool last = dt >= remaining * (1.0 - 1e-12);
-    double trial = last ? remaining : dt;
-    const odeint::controlled_step_result result =
-        stepper_->controlled.try_step(system, x_, t, trial);
-    if (result == odeint::success) {
-      rejected_in_a_row = 0;
-      if (last) {
-        t = t_end;
-        dt = std::max(dt, trial);  // a clipped last step must not shrink the next period's
-      } else {
-        dt = trial;
-      }
-    } else {
-      dt = trial;
-      if (++rejected_in_a_row > 200 || !(dt > 1e-14))
-        throw std::runtime_error("reduced plant: step size underflow at t = " + std::to_string(t) +
-                                 " s");
-    }
-  }
+  std::visit(
+      [&](auto& controlled) {
+        // The inputs may have jumped at t_: an FSAL derivative is re-evaluated.
+        if constexpr (std::is_same_v<std::decay_t<decltype(controlled)>, Stepper::Dopri5>)
+          controlled.reset();
+        int rejected_in_a_row = 0;
+        while (t < t_end) {
+          const double remaining = t_end - t;
+          const bool last = dt >= remaining * (1.0 - 1e-12);
+          double trial = last ? remaining : dt;
+          const odeint::controlled_step_result result = controlled.try_step(system, x_, t, trial);
+          if (result == odeint::success) {
+            rejected_in_a_row = 0;
+            if (last) {
+              t = t_end;
+              dt = std::max(dt, trial);  // a clipped last step must not shrink the next period's
+            } else {
+              dt = trial;
+            }
+          } else {
+            dt = trial;
+            if (++rejected_in_a_row > 200 || !(dt > 1e-14))
+              throw std::runtime_error(
+                  "reduced plant: step size underflow at t = " + std::to_string(t) + " s");
+          }
+        }
+      },
+      stepper_->controlled);
   // Keep the quaternion unit.
   const double n = std::sqrt(x_[3] * x_[3] + x_[4] * x_[4] + x_[5] * x_[5] + x_[6] * x_[6]);
   for (int j = 3; j < 7; ++j) x_[j] /= n;

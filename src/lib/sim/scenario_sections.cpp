@@ -118,11 +118,20 @@ void readSimulation(const YamlValue& v, SimulationParameters& p, AcceptanceParam
   p.constraint_tolerance = io::readPositiveScalar(v.at("constraint_tolerance"));
   p.initial_state = readObjectState(v.at("initial_state"));
   const YamlValue reduced = v.at("reduced");
-  reduced.refuseUnknownKeys({"absolute_tolerance", "relative_tolerance", "initial_step"});
+  reduced.refuseUnknownKeys(
+      {"absolute_tolerance", "relative_tolerance", "initial_step", "stepper"});
   p.reduced.absolute_tolerance = io::readPositiveScalar(reduced.at("absolute_tolerance"));
   p.reduced.relative_tolerance = io::readPositiveScalar(reduced.at("relative_tolerance"));
   p.reduced.initial_step =
       io::readOptional(reduced, "initial_step", p.reduced.initial_step, io::readPositiveScalar);
+  if (reduced.has("stepper")) {
+    p.reduced.stepper = io::readEnum<ReducedStepper>(
+        reduced.at("stepper"),
+        {{stepperName(ReducedStepper::Dopri5), ReducedStepper::Dopri5},
+         {stepperName(ReducedStepper::CashKarp54), ReducedStepper::CashKarp54},
+         {stepperName(ReducedStepper::BogackiShampine32), ReducedStepper::BogackiShampine32},
+         {stepperName(ReducedStepper::ShuOsher32), ReducedStepper::ShuOsher32}});
+  }
   const YamlValue reference = v.at("reference");
   reference.refuseUnknownKeys({"accuracy", "constraint_tolerance"});
   p.reference.accuracy = io::readPositiveScalar(reference.at("accuracy"));

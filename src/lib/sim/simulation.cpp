@@ -176,14 +176,16 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   // The held disturbance and the continuous environment, fed with the held controller output
   // to the plant through one input function (the same for both plants).
   Vec6 held_disturbance = Vec6::Zero();
-  const control::PeelingEnvironmentParameters environment = s.environment;
+  const control::PeelingEnvironment environment(s.environment);
   plant.setInputFunction([&controller, &held_disturbance, &model, environment](
                              double t, const ObjectState& state, CooperativeInput& input) {
     controller.fillInput(t, input);
     input.object_disturbance = held_disturbance;
     for (Vec6& h : input.arm_disturbances) h.setZero();
-    const Motion tool = toolMotion(model, state);
-    input.tool_wrench = control::peelingToolWrench(environment, tool.pose, tool.twist);
+    // The tool's pose and twist (Eq. 45, 50); its acceleration is not needed here.
+    const Vec3 p_ot = state.pose.q * model.object.tool.p;
+    const Pose tool{state.pose.p + p_ot, state.pose.q * model.object.tool.q};
+    input.tool_wrench = environment.toolWrench(tool, shiftTwist(p_ot, state.twist));
   });
 
   ObjectState state = s.simulation.initial_state;
@@ -197,12 +199,12 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   result.samples.reserve(static_cast<std::size_t>(steps / decimation + 2));
   auto last_progress = wall_start;
 
+  double constraint_error = 0.0;  // of `state` (0 at the start)
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + static_cast<double>(k) * dt;
-    if (k > 0) state = plant.objectState();
     const Motion tool_W = toolMotion(model, state);
     const Motion tool_C = control::motionInFrame(x_WC, tool_W);
-    const Vec6 h_e = control::peelingToolWrench(environment, tool_W.pose, tool_W.twist);
+    const Vec6 h_e = environment.toolWrench(tool_W.pose, tool_W.twist);
     Vec6 h_e_measured = h_e;
     if (result.noise) h_e_measured += sensor_noise.at(t - t0);
     const bool switched = supervisor.update(t, tool_C.pose.p);
@@ -227,7 +229,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     row.reference_wrench = rotateSpatial(x_WC.q, reference.wrench);
     row.reference_position = x_WC.p + x_WC.q * reference.pose.p;
     row.object = state.pose;
-    row.constraint_error = k > 0 ? plant.constraintError() : 0.0;
+    row.constraint_error = constraint_error;
     row.phase = static_cast<int>(supervisor.phase());
     row.leg = supervisor.legIndex();
     const Vec6 h_e_C = unrotateSpatial(x_WC.q, h_e);
@@ -259,13 +261,14 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
       result.failure = std::string("the plant diverged: ") + e.what();
       break;
     }
-    const ObjectState next = plant.objectState();
-    if (!next.pose.p.allFinite() || !next.twist.allFinite() || !next.pose.q.coeffs().allFinite()) {
+    state = plant.objectState();
+    if (!state.pose.p.allFinite() || !state.twist.allFinite() ||
+        !state.pose.q.coeffs().allFinite()) {
       result.failure =
           "the plant diverged: non-finite state at t = " + std::to_string(t0 + (k + 1) * dt) + " s";
       break;
     }
-    const double constraint_error = plant.constraintError();
+    constraint_error = plant.constraintError();
     if (!(constraint_error <= s.simulation.constraint_tolerance)) {
       result.failure = "the plant diverged: weld constraint error " +
                        std::to_string(constraint_error) + " above the tolerance " +

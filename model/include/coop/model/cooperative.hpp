@@ -106,13 +106,15 @@ struct CooperativeInput {
 using InputFunction =
     std::function<void(double t, const ObjectState& state, CooperativeInput& input)>;
 
-/// Per-arm intermediates.
+/// Per-arm intermediates. computeArmKinematics fills p_oi and p_oi_desired (all that the
+/// object's acceleration needs); computeArmMotions fills the rest but grasp_wrench
+/// (computeGraspWrenches).
 struct ArmData {
-  Vec3 p_oi = Vec3::Zero();  ///< grasp point relative to the COM, world (R_WO ^O p_oi)
-  Mat3 S_pi = Mat3::Zero();  ///< S(p_oi)
-  Mat3 J_W = Mat3::Zero();   ///< J_i in world components (R_WXi J_i R_WXi^T)
-  Motion actual;             ///< x_i, xd_i of {X_i} by Eq. 8-9 (acceleration: Eq. 10)
-  Motion desired;            ///< x_i^d, xd_i^d, xdd_i^d by Eq. 8-10 from the desired object
+  Vec3 p_oi = Vec3::Zero();          ///< grasp point relative to the COM, world (R_WO ^O p_oi)
+  Vec3 p_oi_desired = Vec3::Zero();  ///< the same on the desired object (R_WO^d ^O p_oi)
+  Mat3 J_W = Mat3::Zero();           ///< J_i in world components (R_WXi J_i R_WXi^T)
+  Motion actual;                     ///< x_i, xd_i of {X_i} by Eq. 8-9 (acceleration: Eq. 10)
+  Motion desired;                    ///< x_i^d, xd_i^d, xdd_i^d by Eq. 8-10 from the desired object
   Vec6 spring_wrench = Vec6::Zero();    ///< K_i (x_i^d - x_i): [k (p^d - p); -kappa e(q, q^d)]
   Vec6 impedance_force = Vec6::Zero();  ///< F_i of Eq. 7 (world, about the grasp point)
   Vec6 velocity_bias = Vec6::Zero();    ///< b_i = [w x (w x p_oi); 0] of Eq. 10
@@ -133,34 +135,43 @@ struct ArmConstants {
   double inertia = 0.0, damping = 0.0, stiffness = 0.0, rot_damping = 0.0, rot_stiffness = 0.0;
 };
 
-/// Per-model constants of the whole system (CooperativeData's constructor).
+/// Per-model constants of the whole system (CooperativeData's constructor). Sums "over the
+/// isotropic arms" run over the arms whose parameter is a scalar multiple of I; the others are
+/// added arm by arm in each evaluation.
 struct ModelConstants {
   std::vector<ArmConstants> arms;
-  double total_mass = 0.0;                   ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
-  Vec3 mass_moment_O = Vec3::Zero();         ///< sum m_i ^O p_oi
-  Mat3 mass_second_moment_O = Mat3::Zero();  ///< sum m_i ^O p_oi ^O p_oi^T
-  Mat3 damping_sum = Mat3::Zero();           ///< sum d_i (D11, Eq. 16)
-  Mat3 rot_damping_sum = Mat3::Zero();       ///< sum delta_i (part of D22)
-  Mat3 stiffness_sum = Mat3::Zero();         ///< sum k_i (K11, Eq. 17)
-  Mat3 rot_stiffness_sum = Mat3::Zero();     ///< sum kappa_i (K22)
-  bool isotropic_object_inertia = false;     ///< J_o = object_inertia I
+  double total_mass = 0.0;                      ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
+  Vec3 mass_moment_O = Vec3::Zero();            ///< sum m_i ^O p_oi
+  Mat3 mass_second_moment_O = Mat3::Zero();     ///< sum m_i ^O p_oi ^O p_oi^T
+  Mat3 arm_inertia_sum_O = Mat3::Zero();        ///< sum_i R_OXi J_i R_OXi^T (object components)
+  Mat3 inertia_sum_O = Mat3::Zero();            ///< J_o + arm_inertia_sum_O
+  Vec3 damping_moment_O = Vec3::Zero();         ///< sum d_i ^O p_oi over the isotropic d_i
+  Mat3 damping_second_moment_O = Mat3::Zero();  ///< sum d_i ^O p_oi ^O p_oi^T, isotropic d_i
+  Vec3 stiffness_moment_O = Vec3::Zero();       ///< sum k_i ^O p_oi over the isotropic k_i
+  Mat3 damping_inertia_O = Mat3::Zero();   ///< sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T), iso d_i
+  Mat3 H22_O = Mat3::Identity();           ///< lower-right block of H^O (Eq. 14 at R_WO = I)
+  bool has_isotropic_damping = false;      ///< some d_i is a (nonzero) multiple of I
+  bool has_anisotropic_damping = false;    ///< some d_i is not a multiple of I
+  bool has_anisotropic_stiffness = false;  ///< some k_i is not a multiple of I
+  Mat3 damping_sum = Mat3::Zero();         ///< sum d_i (D11, Eq. 16)
+  Mat3 rot_damping_sum = Mat3::Zero();     ///< sum delta_i (part of D22)
+  Mat3 stiffness_sum = Mat3::Zero();       ///< sum k_i (K11, Eq. 17)
+  Mat3 rot_stiffness_sum = Mat3::Zero();   ///< sum kappa_i (K22)
+  bool isotropic_object_inertia = false;   ///< J_o = object_inertia I
   double object_inertia = 0.0;
 };
 
-/// Factorization of H (Eq. 14) that uses its block structure H = [M I, B^T; B, H22] with
-/// M = m_o + sum m_i and B = S(b), b = sum m_i p_oi: the Schur complement
-/// S = H22 - B B^T / M = H22 - (|b|^2 I - b b^T) / M (3 x 3, SPD) in L D L^T form. This is the
-/// Cholesky factorization of H in block form, at a fraction of the cost of a dense 6 x 6 one.
-struct InertiaFactorization {
-  /// Factorizes H; H must have that structure (every H of computeInertiaMatrix has).
-  void compute(const Mat6& H);
-  /// Solves H x = rhs.
-  Vec6 solve(const Vec6& rhs) const;
+/// H^-1 (Eq. 14) without a factorization per evaluation. H is a congruence of a constant:
+/// H = T H^O T^T with T = diag(R_WO, R_WO), where H^O, the inertia matrix in object components,
+/// depends on the parameters only (the grasp points, J_o and the J_i all rotate with the
+/// object). Its inverse is computed once (CooperativeData's constructor); each evaluation sets
+/// R_WO, and solve(b) = T (H^O)^-1 T^T b.
+struct InertiaInverse {
+  /// Solves H x = b (6, world components) for the current R_WO.
+  Vec6 solve(const Vec6& b) const;
 
-  double mass = 1.0;           ///< M
-  Vec3 moment = Vec3::Zero();  ///< b
-  Mat3 L = Mat3::Identity();   ///< unit lower-triangular factor of S
-  Vec3 d_inv = Vec3::Ones();   ///< inverse pivots of S (1 / D)
+  Mat6 H_O_inverse = Mat6::Identity();  ///< (H^O)^-1, constant
+  Mat3 R_WO = Mat3::Identity();         ///< object orientation of the current evaluation
 };
 
 /// Workspace and results of the reduced model, preallocated for the model's N. It caches
@@ -172,12 +183,14 @@ struct CooperativeData {
   std::vector<ArmData> arms;
   ModelConstants constants;                ///< derived from the model once, by the constructor
   Mat3 R_WO = Mat3::Identity();            ///< object orientation
-  Mat3 J_o_W = Mat3::Identity();           ///< J_o in world components
+  Mat3 R_WOd = Mat3::Identity();           ///< desired object orientation
+  Mat3 J_o_W = Mat3::Identity();           ///< J_o in world components (computeArmMotions)
   Vec3 p_ot = Vec3::Zero();                ///< tool point relative to the COM, world
   Vec6 pose_error = Vec6::Zero();          ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
   Vec3 mass_moment = Vec3::Zero();         ///< sum m_i p_oi (world)
   Mat3 mass_second_moment = Mat3::Zero();  ///< sum m_i p_oi p_oi^T (world)
   Mat3 inertia_sum = Mat3::Zero();         ///< J_o^W + sum J_i^W (world)
+  Vec3 arm_inertia_torque = Vec3::Zero();  ///< sum J_i^W alpha_o^d (part of Eq. 18)
 
   Mat6 H = Mat6::Zero();                   ///< Eq. 14 (with J in world components)
   Mat6 C = Mat6::Zero();                   ///< Christoffel-consistent C incl. gyroscopic terms
@@ -193,24 +206,34 @@ struct CooperativeData {
   Vec6 acceleration = Vec6::Zero();        ///< xdd_o = [a_COM; alpha] (world), Eq. 13 solved
   double storage = 0.0;                    ///< V of Eq. 27
 
-  /// Factorization of H (block form, see InertiaFactorization), computed by forwardDynamics and
-  /// reused: llt.solve(b) solves H x = b.
-  InertiaFactorization llt;
+  /// H^-1 for the current orientation (see InertiaInverse; computeArmKinematics sets it):
+  /// llt.solve(b) solves H x = b.
+  InertiaInverse llt;
 };
 
-/// Eq. 8-10 for every arm, actual and desired (desired from input.desired by the rigid
-/// grasp); also p_oi, S_pi, J_i in world, the per-arm spring wrench and the velocity bias, and
-/// the sums over the arms (mass moments, inertia sum). Must run before the other algorithms.
+/// The kinematics that Eq. 13 needs: R_WO, R_WO^d, the tool point p_ot, the pose error
+/// x_o - x_o^d, the grasp points p_oi and p_oi^d (Eq. 8, relative to the COM, world) and the
+/// mass moment b = sum m_i p_oi, all in world components. Must run before the other
+/// algorithms.
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input);
 
-/// Eq. 14: H = H_o + sum_i A_i^T M_i A_i with A_i = [I, S_pi^T; 0, I], M_i = diag(m_i, J_i^W).
+/// Eq. 8-10 for every arm, actual and desired (desired from input.desired by the rigid grasp),
+/// J_i and J_o in world components, the per-arm spring wrench K_i (x_i^d - x_i), velocity bias
+/// and gyroscopic term, and F_i of Eq. 7. Needs computeArmKinematics. Not needed for the
+/// object's acceleration (forwardAcceleration leaves it out); computeGraspWrenches needs it.
+void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
+                       const ObjectState& state, const CooperativeInput& input);
+
+/// Eq. 14: H = H_o + sum_i A_i^T M_i A_i with A_i = [I, S_pi^T; 0, I], M_i = diag(m_i, J_i^W),
+/// S_pi = S(p_oi). Also sets the world sums data.mass_second_moment and data.inertia_sum.
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data);
 
 /// Christoffel-consistent C (Eq. 15 corrected): sum_i A_i^T M_i Adot_i, built with
 /// d/dt S(p_oi) = S(w x p_oi), plus for every body (object and EEs) the rotational term
 /// (1/2)(S(w) J^W - J^W S(w) - S(J^W w)). C xd equals the exact velocity-product wrench
 /// (including the gyroscopic w x J_i w of anisotropic J_i) and Hdot - 2C is skew-symmetric.
+/// Needs computeInertiaMatrix (its world sums).
 void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state);
 
@@ -232,13 +255,31 @@ void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data
 void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input);
 
-/// Every term of Eq. 13 (H, C, D, K, h_x^d, h_r, h_o^d, h~_x, h_g, J_e^T h_e). Does not
-/// compute C_as_printed (see computeCoriolisMatrixAsPrinted).
+/// Every term of Eq. 13 (H, C, D, K, h_x^d, h_r, h_o^d, h~_x, h_g, J_e^T h_e) and the arms'
+/// motions (computeArmMotions). Does not compute C_as_printed (see
+/// computeCoriolisMatrixAsPrinted).
 void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
                          const ObjectState& state, const CooperativeInput& input);
 
+/// One model evaluation: H, C, D, K and the input wrenches of Eq. 13 (all of
+/// computeReducedModel but the arms' motions), then Eq. 13 solved for xdd_o
+/// (data.acceleration, returned). What an integrator needs; the benchmark's evaluation.
+const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
+                                const ObjectState& state, const CooperativeInput& input);
+
+/// Eq. 13 solved for xdd_o (data.acceleration, returned) without forming H, C, D or K: their
+/// products with xd and with the pose error are evaluated as wrenches (C xd = [w x (w x b);
+/// w x (H22 w)], D xd = sum_i A_i^T D_i A_i xd, K (x_o - x_o^d) over the arms) and H^-1 is
+/// applied through InertiaInverse. The same xdd_o as forwardAcceleration (to rounding) at a
+/// fraction of the cost: what the reduced plant's integrator calls. Fills the kinematics of
+/// computeArmKinematics, the input wrenches of computeInputWrenches and data.acceleration;
+/// leaves H, C, D, K as they were.
+const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, CooperativeData& data,
+                                          const ObjectState& state, const CooperativeInput& input);
+
 /// Forward dynamics: computeReducedModel, then solve Eq. 13 for xdd_o (data.acceleration) and
-/// the grasp wrenches h_i of Eq. 38 (data.arms[i].grasp_wrench). Returns data.acceleration.
+/// the grasp wrenches h_i of Eq. 38 (data.arms[i].grasp_wrench). Returns data.acceleration,
+/// equal to forwardAcceleration's.
 const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input);
 

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace coop {
 
@@ -64,13 +65,35 @@ Quat quatFromRpyDeg(const Vec3& rpy_deg);
 
 /// Orientation error of q against q_d (DESIGN §2): e = 2 sgn(eta_e) eps_e with
 /// q_e = q (x) conj(q_d), world frame (3). The rotational spring torque is -kappa e.
-Vec3 orientationError(const Quat& q, const Quat& q_d);
+/// (Inline: it is in every model evaluation.)
+inline Vec3 orientationError(const Quat& q, const Quat& q_d) {
+  // q (x) conj(q_d) = (w w_d + v . v_d, w_d v - w v_d - v x v_d), v = vec(q), v_d = vec(q_d)
+  const Vec3 v = q.vec(), v_d = q_d.vec();
+  const double eta = q.w() * q_d.w() + v.dot(v_d);
+  const double twice_sign = eta < 0.0 ? -2.0 : 2.0;
+  return twice_sign * (q_d.w() * v - q.w() * v_d - v.cross(v_d));
+}
 
 /// Potential of the isotropic rotational spring -kappa e(q, q_d): 4 kappa (1 - |eta_e|).
 double rotationalSpringPotential(double kappa, const Quat& q, const Quat& q_d);
 
 /// Pose error [p - p_d; e(q, q_d)] (6), world frame: the paper's (x - x^d).
-Vec6 poseError(const Pose& x, const Pose& x_d);
+inline Vec6 poseError(const Pose& x, const Pose& x_d) {
+  Vec6 e;
+  e.head<3>() = x.p - x_d.p;
+  e.tail<3>() = orientationError(x.q, x_d.q);
+  return e;
+}
+
+/// q / |q|. For |q|^2 = 1 + d within 1e-6 of 1 (a unit quaternion after a few products, or
+/// an integrator's stage) by the series 1/sqrt(1 + d) = 1 - d/2 + 3 d^2/8, whose truncation
+/// (< 5 |d|^3 / 16 < 1e-18) is below rounding, without a square root and a division.
+inline Quat normalizedQuaternion(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  const double n2 = (w * w + x * x) + (y * y + z * z), d = n2 - 1.0;
+  const double s = std::abs(d) < 1e-6 ? 1.0 - d * (0.5 - 0.375 * d) : 1.0 / std::sqrt(n2);
+  return Quat(s * w, s * x, s * y, s * z);
+}
 
 /// Integrate a unit quaternion over dt with a constant world angular velocity w (exact).
 Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt);
@@ -104,17 +127,41 @@ Vec6 composeAccelerationAsPrinted(const Pose& x_AB, const Vec6& V_AB, const Vec6
 Motion composeMotion(const Motion& M_AB, const Motion& M_BC);
 
 /// Eq. 48-49, special Case I ({B} not moving in {A}): rotate a twist or an acceleration of {C}
-/// in {B} (B components) into {A} components: diag(R_AB, R_AB) v.
-Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B);
+/// in {B} (B components) into {A} components: diag(R_AB, R_AB) v. (Inline, like the other
+/// special cases below: they are in every control step.)
+inline Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B) {
+  const Mat3 R = q_AB.toRotationMatrix();
+  Vec6 v_A;
+  v_A.head<3>().noalias() = R * v_B.head<3>();
+  v_A.tail<3>().noalias() = R * v_B.tail<3>();
+  return v_A;
+}
 /// The inverse of rotateSpatial: diag(R_AB^T, R_AB^T) v.
-Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A);
+inline Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
+  const Mat3 R = q_AB.toRotationMatrix();
+  Vec6 v_B;
+  v_B.head<3>().noalias() = R.transpose() * v_A.head<3>();
+  v_B.tail<3>().noalias() = R.transpose() * v_A.tail<3>();
+  return v_B;
+}
 
 /// Eq. 50, special Case II ({C} fixed in {B}): ^A xd_ac = [I, -p_bc x; 0, I] ^A xd_ab,
 /// p_bc = ^A p_bc (3, {A} components).
-Vec6 shiftTwist(const Vec3& p_bc, const Vec6& V_AB);
+inline Vec6 shiftTwist(const Vec3& p_bc, const Vec6& V_AB) {
+  Vec6 V_AC;
+  V_AC.head<3>() = V_AB.head<3>() + V_AB.tail<3>().cross(p_bc);
+  V_AC.tail<3>() = V_AB.tail<3>();
+  return V_AC;
+}
 /// Eq. 51, special Case II: ^A xdd_ac = [I, -p_bc x; 0, I] ^A xdd_ab
 ///                                      + [0, -(w_b x p_bc) x; 0, 0] ^A xd_ab.
-Vec6 shiftAcceleration(const Vec3& p_bc, const Vec6& V_AB, const Vec6& A_AB);
+inline Vec6 shiftAcceleration(const Vec3& p_bc, const Vec6& V_AB, const Vec6& A_AB) {
+  const Vec3 w_b = V_AB.tail<3>();
+  Vec6 A_AC;
+  A_AC.head<3>() = A_AB.head<3>() + A_AB.tail<3>().cross(p_bc) + w_b.cross(w_b.cross(p_bc));
+  A_AC.tail<3>() = A_AB.tail<3>();
+  return A_AC;
+}
 
 /// Wrench shift: a wrench [f; tau] about point c becomes [f; tau + (c - o) x f] about point o;
 /// r_oc = c - o (3).  This is the block [I, 0; r_oc x, I] of Eq. 6 (transposed), 11 and 20.

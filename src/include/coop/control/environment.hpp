@@ -27,7 +27,22 @@ void validate(const PeelingEnvironmentParameters& parameters);
 /// d_m = max(0, ^C y_t) for the tool point p_Wt (world).
 double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_Wt);
 
-/// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world).
+/// Eq. 36 with the surface's rotation R_WC formed once (the plants call it at every
+/// derivative evaluation).
+class PeelingEnvironment {
+ public:
+  explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
+  /// h_e (6, world, about the tool point) for the tool frame's pose and twist (world).
+  Vec6 toolWrench(const Pose& tool_W, const Vec6& tool_twist_W) const;
+  const PeelingEnvironmentParameters& parameters() const { return parameters_; }
+
+ private:
+  PeelingEnvironmentParameters parameters_;
+  Mat3 R_WC_;
+};
+
+/// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
+/// PeelingEnvironment(parameters).toolWrench(tool_W, tool_twist_W).
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,
                        const Vec6& tool_twist_W);
 

@@ -36,15 +36,29 @@ class Plant {
   virtual void graspWrenches(std::vector<Vec6>& h) = 0;
 };
 
+/// Error-controlled Runge-Kutta pairs of the reduced plant (all Boost.Odeint controlled
+/// steppers; order of the solution (order of the error estimate), derivative evaluations per
+/// step when every advanceTo interval starts afresh):
+///  - Dopri5: Dormand-Prince 5(4), FSAL, 7 (1 + 6) per step;
+///  - CashKarp54: Cash-Karp 5(4), 6 per step;
+///  - BogackiShampine32: Bogacki-Shampine 3(2) (odeint's generic error stepper with its
+///    tableau), 4 per step;
+///  - ShuOsher32: Shu-Osher's SSPRK3 with the embedded trapezoidal rule, 3(2), 3 per step.
+enum class ReducedStepper { Dopri5, CashKarp54, BogackiShampine32, ShuOsher32 };
+
+/// "dopri5" / "cash_karp54" / "bogacki_shampine32" / "shu_osher32".
+const char* stepperName(ReducedStepper stepper);
+
 /// Integrator settings of the reduced plant.
 struct ReducedPlantOptions {
   double absolute_tolerance = 1e-10;
   double relative_tolerance = 1e-10;
   double initial_step = 1e-4;  ///< first trial step [s]; later periods reuse the last one
+  ReducedStepper stepper = ReducedStepper::Dopri5;
 };
 
-/// Eq. 13 (coop::forwardDynamics) integrated with Boost.Odeint's error-controlled
-/// Runge-Kutta-Dormand-Prince 5(4) over each advanceTo interval; state [p, q(w,x,y,z), v, w]
+/// Eq. 13 (coop::forwardAccelerationMatrixFree) integrated with an error-controlled Boost.Odeint
+/// Runge-Kutta pair (ReducedStepper) over each advanceTo interval; state [p, q(w,x,y,z), v, w]
 /// (13), qdot = 1/2 [0; w] (x) q, the quaternion renormalized at the end of each interval.
 /// No heap allocation while integrating.
 class ReducedPlant final : public Plant {
@@ -65,7 +79,7 @@ class ReducedPlant final : public Plant {
   long evaluations() const { return evaluations_; }
 
   using StateVector = std::array<double, 13>;
-  /// d/dt of the state at (t, x): calls the input function and forwardDynamics.
+  /// d/dt of the state at (t, x): calls the input function and forwardAccelerationMatrixFree.
   void derivative(const StateVector& x, StateVector& dxdt, double t);
 
  private:
