@@ -30,9 +30,11 @@ struct Recorded {
   std::vector<TrajectorySample> steps;
 };
 
-Recorded run(PlantKind kind, double duration, bool noise, std::uint64_t seed = 1) {
+Recorded run(PlantKind kind, double duration, bool noise, std::uint64_t seed = 1,
+             const ReducedPlantOptions* reduced = nullptr) {
   const ClosedLoopScenario& s = paperScenario();
-  auto plant = makePlant(kind, s.model, s.simulation.reduced, s.simulation.reference);
+  auto plant =
+      makePlant(kind, s.model, reduced ? *reduced : s.simulation.reduced, s.simulation.reference);
   Recorded r;
   RunOptions o;
   o.duration = duration;
@@ -130,6 +132,34 @@ TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control]
   INFO("with noise: max tool position difference " << dpn << " m");
   CHECK(dpn < 1e-6);
   CHECK((an.steps.back().tool_position - a.steps[1000].tool_position).norm() > 1e-4);
+}
+
+TEST_CASE("Reduced plant: every stepper agrees with a 1000x tighter Dormand-Prince run",
+          "[control][sim][stepper]") {
+  ReducedPlantOptions tight = paperScenario().simulation.reduced;
+  tight.stepper = ReducedStepper::Dopri5;
+  tight.absolute_tolerance = tight.relative_tolerance = 1e-13;
+  const Recorded truth = run(PlantKind::Reduced, 4.0, false, 1, &tight);
+  REQUIRE(truth.result.complete);
+  for (ReducedStepper stepper : {ReducedStepper::Dopri5, ReducedStepper::CashKarp54,
+                                 ReducedStepper::BogackiShampine32, ReducedStepper::ShuOsher32}) {
+    ReducedPlantOptions options = paperScenario().simulation.reduced;  // tolerance 1e-10
+    options.stepper = stepper;
+    const Recorded r = run(PlantKind::Reduced, 4.0, false, 1, &options);
+    REQUIRE(r.result.complete);
+    REQUIRE(r.steps.size() == truth.steps.size());
+    double dp = 0.0, df = 0.0;
+    for (std::size_t k = 0; k < r.steps.size(); ++k) {
+      dp = std::max(dp, (r.steps[k].tool_position - truth.steps[k].tool_position).norm());
+      df = std::max(df, (r.steps[k].tool_wrench - truth.steps[k].tool_wrench).norm());
+    }
+    INFO(stepperName(stepper) << ": max tool position difference " << dp << " m, h_e " << df
+                              << " N");
+    // 4 s spans the plunge, the contact onset and the first force leg. A wrong tableau (order
+    // or error weights) is off by orders of magnitude more.
+    CHECK(dp < 1e-8);
+    CHECK(df < 1e-6);
+  }
 }
 
 TEST_CASE("Closed loop with noise: same seed, same trajectory; other seed, other one",

@@ -58,6 +58,8 @@ TEST_CASE("Closed-loop sections of the paper's scenario", "[control][scenario]")
   CHECK(s.noise.sensor_power[5] == 0.2);
   CHECK(s.noise.disturbance_power[0] == 1.0);
   CHECK(s.acceptance.settling_time == 1.5);
+  CHECK(s.simulation.reduced.stepper == ReducedStepper::ShuOsher32);
+  CHECK(s.simulation.reduced.relative_tolerance == 1e-10);
   // The tool starts on the surface at (0, 2, 0) (DESIGN §7).
   const Pose tool = composePose(s.simulation.initial_state.pose, s.model.object.tool);
   CHECK((tool.p - Vec3(0, 2, 0)).norm() < 1e-12);
@@ -89,4 +91,9 @@ TEST_CASE("Bad closed-loop sections are refused naming the key", "[control][scen
   CHECK(refused(variant("noise:", "noise_off:"), "noise"));
   CHECK(refused(variant("  load_distribution: moore_penrose", "  load_distribution: equal"),
                 "controller.load_distribution"));
+  CHECK(refused(variant("stepper: shu_osher32", "stepper: rk4"), "simulation.reduced.stepper"));
+  // Without the key: Dormand-Prince.
+  CHECK(
+      loadClosedLoopScenario(variant(", stepper: shu_osher32}", "}")).simulation.reduced.stepper ==
+      ReducedStepper::Dopri5);
 }

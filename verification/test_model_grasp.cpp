@@ -79,6 +79,28 @@ TEST_CASE("Eq. 23: G G^+ = I and G^+ equals the SVD pseudo-inverse", "[model][gr
   }
 }
 
+TEST_CASE("Eq. 23 for rigid grasps: the precomputed (G G^T)^O equals the per-call solve",
+          "[model][grasp]") {
+  Rng rng(kSeed + 5);
+  for (int n = 1; n <= 8; ++n) {
+    const std::vector<Vec3> p_O = randomGraspPoints(rng, n);
+    const RigidGraspPseudoInverse pinv(p_O);
+    for (int k = 0; k < 10; ++k) {
+      const Mat3 R = randomQuat(rng).toRotationMatrix();
+      std::vector<Vec3> p(n);
+      for (int i = 0; i < n; ++i) p[i] = R * p_O[i];
+      const double tol = solveTolerance(graspMatrix(p));
+      const Vec6 h_o = randomVec6(rng, 20.0);
+      VecX h(6 * n), h_rigid(6 * n);
+      applyGraspPseudoInverse(p, h_o, h);
+      pinv.apply(R, p, h_o, h_rigid);
+      INFO("N = " << n << ", sample " << k);
+      CHECK((h_rigid - h).norm() <= tol * h.norm());
+      CHECK((applyGraspMatrix(p, h_rigid) - h_o).norm() <= tol * h_o.norm());
+    }
+  }
+}
+
 TEST_CASE("Internal-wrench projector: annihilates G^+ h, keeps the null space of G",
           "[model][grasp]") {
   Rng rng(kSeed + 2);

@@ -79,6 +79,26 @@ void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, Vec
   for (int i = 0; i < n; ++i) h_stacked.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
 }
 
+RigidGraspPseudoInverse::RigidGraspPseudoInverse(const std::vector<Vec3>& p_oi_O) {
+  const Mat6X G = graspMatrix(p_oi_O);
+  const Mat6 GGt = G * G.transpose();
+  GGt_O_inverse_ = Eigen::LLT<Mat6>(GGt).solve(Mat6::Identity());
+}
+
+// Eq. 23: y = T ((G G^T)^O)^-1 T^T h_o, h_i = G_i^T y
+void RigidGraspPseudoInverse::apply(const Mat3& R_WO, const std::vector<Vec3>& p_oi,
+                                    const Vec6& h_o, VecX& h) const {
+  const int n = static_cast<int>(p_oi.size());
+  assert(h.size() == 6 * n);
+  Vec6 b_O, y_O, y;
+  b_O.head<3>().noalias() = R_WO.transpose() * h_o.head<3>();
+  b_O.tail<3>().noalias() = R_WO.transpose() * h_o.tail<3>();
+  y_O.noalias() = GGt_O_inverse_ * b_O;
+  y.head<3>().noalias() = R_WO * y_O.head<3>();
+  y.tail<3>().noalias() = R_WO * y_O.tail<3>();
+  for (int i = 0; i < n; ++i) h.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
+}
+
 void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi,
                                      const std::vector<Mat6>& weights, const Vec6& h_o,
                                      VecX& h_stacked) {

@@ -35,12 +35,21 @@ ControllerOutput::ControllerOutput(int num_arms)
       arm_wrenches_stacked(VecX::Zero(6 * num_arms)),
       arm_desired(num_arms) {}
 
+namespace {
+std::vector<Vec3> graspPointsInObject(const CooperativeModel& model) {
+  std::vector<Vec3> p_O;
+  for (const ArmParameters& arm : model.arms) p_O.push_back(arm.grasp.p);
+  return p_O;
+}
+}  // namespace
+
 CentralizedController::CentralizedController(const CooperativeModel& model,
                                              const ControllerParameters& parameters)
     : model_(model),
       parameters_(parameters),
       period_(1.0 / parameters.rate),
       p_oi_(model.arms.size(), Vec3::Zero()),
+      grasp_pseudo_inverse_(graspPointsInObject(model)),
       output_(model.numArms()) {
   validate(parameters_, model_.numArms());
 }
@@ -65,13 +74,16 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
 Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
                            const Vec6& object_acceleration, const Vec6& h_e) {
   const Mat3 R_WO = state.pose.q.toRotationMatrix();
-  const Mat3 J_o_W = R_WO * model.object.inertia * R_WO.transpose();
   const Vec3 w = state.twist.tail<3>();
+  // J_o^W x = R_WO J_o R_WO^T x, applied to vectors
+  const auto J_o_W = [&](const Vec3& x) -> Vec3 {
+    return R_WO * (model.object.inertia * (R_WO.transpose() * x));
+  };
   Vec6 h_o;
-  h_o.head<3>() = model.object.mass * object_acceleration.head<3>();           // H_o xdd
-  h_o.tail<3>() = J_o_W * object_acceleration.tail<3>() + w.cross(J_o_W * w);  // + C_o xd
-  h_o.head<3>() -= model.object.mass * model.gravity;                          // + h_g
-  h_o += shiftWrench(R_WO * model.object.tool.p, h_e);                         // + J_e^T h_e
+  h_o.head<3>() = model.object.mass * object_acceleration.head<3>();         // H_o xdd
+  h_o.tail<3>() = J_o_W(object_acceleration.tail<3>()) + w.cross(J_o_W(w));  // + C_o xd
+  h_o.head<3>() -= model.object.mass * model.gravity;                        // + h_g
+  h_o += shiftWrench(R_WO * model.object.tool.p, h_e);                       // + J_e^T h_e
   return h_o;
 }
 
@@ -120,12 +132,13 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
 
   // 6. Eq. 23
   const int n = model_.numArms();
-  for (int i = 0; i < n; ++i) p_oi_[i] = measured.pose.q * model_.arms[i].grasp.p;
+  const Mat3 R_WO = measured.pose.q.toRotationMatrix();
+  for (int i = 0; i < n; ++i) p_oi_[i].noalias() = R_WO * model_.arms[i].grasp.p;
   if (parameters_.distribution == LoadDistribution::Weighted)
     applyWeightedGraspPseudoInverse(p_oi_, parameters_.distribution_weights,
                                     out.object_wrench_target, out.arm_wrenches_stacked);
   else
-    applyGraspPseudoInverse(p_oi_, out.object_wrench_target, out.arm_wrenches_stacked);
+    grasp_pseudo_inverse_.apply(R_WO, p_oi_, out.object_wrench_target, out.arm_wrenches_stacked);
   for (int i = 0; i < n; ++i) out.arm_wrenches[i] = out.arm_wrenches_stacked.segment<6>(6 * i);
 
   // 7. Eq. 24: the target segment and each arm's desired motion by Eq. 8-10.

@@ -229,7 +229,10 @@ ObjectState ReducedPlant::objectState() const {
 void ReducedPlant::graspWrenches(std::vector<Vec6>& h) {
   const ObjectState s = unpack(x_);
   inputs_(t_, s, input_);
-  forwardDynamics(model_, data_, s, input_);
+  // forwardDynamics without H, C, D, K: Eq. 13's acceleration, then Eq. 7-10 and Eq. 38
+  const Vec6& acceleration = forwardAccelerationMatrixFree(model_, data_, s, input_);
+  computeArmMotions(model_, data_, s, input_);
+  computeGraspWrenches(model_, data_, s, acceleration);
   h.resize(model_.arms.size());
   for (std::size_t i = 0; i < h.size(); ++i) h[i] = data_.arms[i].grasp_wrench;
 }

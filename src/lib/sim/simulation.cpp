@@ -54,6 +54,7 @@ class MetricsAccumulator {
   }
 
   void startLeg(const TrajectorySample& row, const Vec6& ref_C, RasterPhase phase) {
+    finishLeg();
     LegMetrics leg;
     leg.index = row.leg;
     leg.phase = control::phaseName(phase);
@@ -108,12 +109,18 @@ class MetricsAccumulator {
       leg.max_error_z = std::max(leg.max_error_z, std::abs(ez));
       sum_ex2_ += ex * ex;
       sum_ez2_ += ez * ez;
-      leg.rms_error_x = std::sqrt(sum_ex2_ / leg.samples);
-      leg.rms_error_z = std::sqrt(sum_ez2_ / leg.samples);
       total_ex2_ += ex * ex;
       total_ez2_ += ez * ez;
       ++total_force_samples_;
     }
+  }
+
+  /// The RMS force errors of the current leg (its window's sums).
+  void finishLeg() {
+    if (m_.legs.empty() || m_.legs.back().samples == 0) return;
+    LegMetrics& leg = m_.legs.back();
+    leg.rms_error_x = std::sqrt(sum_ex2_ / leg.samples);
+    leg.rms_error_z = std::sqrt(sum_ez2_ / leg.samples);
   }
 
   void addInternal(double commanded, double measured) {
@@ -122,6 +129,7 @@ class MetricsAccumulator {
   }
 
   RunMetrics finish() {
+    finishLeg();
     if (!plunge_done_) m_.y_settling_time = -1.0;
     m_.rms_y_error = count_y_ ? std::sqrt(sum_y2_ / count_y_) : 0.0;
     m_.rms_orientation_error = count_e_ ? std::sqrt(sum_e2_ / count_e_) : 0.0;
@@ -167,6 +175,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   const long steps = std::lround(result.duration / dt);
   const long decimation = std::max(1L, std::lround(s.controller.rate / s.simulation.output_rate));
   const Pose& x_WC = s.controller.constraint_frame;
+  const Mat3 R_WC = x_WC.q.toRotationMatrix();
 
   control::BandLimitedWhiteNoise sensor_noise(s.noise.sensor_power, s.noise.sample_time,
                                               options.seed, 1);
@@ -226,13 +235,15 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     row.tool_orientation_error_C = out.tool_error_C.tail<3>();
     row.tool_wrench = h_e;
     row.measured_wrench = h_e_measured;
-    row.reference_wrench = rotateSpatial(x_WC.q, reference.wrench);
-    row.reference_position = x_WC.p + x_WC.q * reference.pose.p;
+    // {C} -> {W} (Eq. 48-49, rotateSpatial with R_WC formed once)
+    row.reference_wrench << R_WC * reference.wrench.head<3>(), R_WC * reference.wrench.tail<3>();
+    row.reference_position = x_WC.p + R_WC * reference.pose.p;
     row.object = state.pose;
     row.constraint_error = constraint_error;
     row.phase = static_cast<int>(supervisor.phase());
     row.leg = supervisor.legIndex();
-    const Vec6 h_e_C = unrotateSpatial(x_WC.q, h_e);
+    Vec6 h_e_C;  // unrotateSpatial(x_WC.q, h_e)
+    h_e_C << R_WC.transpose() * h_e.head<3>(), R_WC.transpose() * h_e.tail<3>();
     if (k == 0 || switched) metrics.startLeg(row, reference.wrench, supervisor.phase());
     metrics.add(row, tool_C.pose.p, h_e_C, reference.wrench, supervisor.phase());
     const bool output_row = k % decimation == 0;

@@ -38,6 +38,22 @@ Vec6 applyGraspMatrix(const std::vector<Vec3>& p_oi, const VecX& h_stacked);
 /// `h_stacked` must have size 6N; no allocation when it does.
 void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, VecX& h_stacked);
 
+/// Eq. 23 for grasp points fixed in the object (rigid grasps): G G^T = T (G G^T)^O T^T with
+/// T = diag(R_WO, R_WO), so its inverse is computed once, for the points in {O}, and each
+/// application is h = G^T T ((G G^T)^O)^-1 T^T h_o: no factorization per call. Equals
+/// applyGraspPseudoInverse at the same points.
+class RigidGraspPseudoInverse {
+ public:
+  /// p_oi_O: the grasp points ^O p_oi relative to the COM, object components (N >= 1).
+  explicit RigidGraspPseudoInverse(const std::vector<Vec3>& p_oi_O);
+  /// h = G^+ h_o (6N) at the orientation R_WO, with p_oi = R_WO ^O p_oi (world, the same
+  /// points).
+  void apply(const Mat3& R_WO, const std::vector<Vec3>& p_oi, const Vec6& h_o, VecX& h) const;
+
+ private:
+  Mat6 GGt_O_inverse_;  ///< ((G G^T)^O)^-1
+};
+
 /// Weighted pseudo-inverse applied to a wrench: h = W^-1 G^T (G W^-1 G^T)^-1 h_o, the
 /// minimizer of sum_i h_i^T W_i h_i subject to G h = h_o. `weights` holds the N SPD blocks W_i
 /// (6 x 6) of the block-diagonal W. With W_i = I it equals applyGraspPseudoInverse.

@@ -25,6 +25,7 @@
 
 #include "coop/control/hybrid_impedance.hpp"
 #include "coop/model/cooperative.hpp"
+#include "coop/model/grasp.hpp"
 
 namespace coop::control {
 
@@ -97,6 +98,7 @@ class CentralizedController {
   double period_;
   bool has_target_ = false;
   std::vector<Vec3> p_oi_;
+  RigidGraspPseudoInverse grasp_pseudo_inverse_;  ///< Eq. 23 (Moore-Penrose), precomputed
   ControllerOutput output_;
 };
 
