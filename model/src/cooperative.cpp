@@ -208,13 +208,7 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
 
 // H^-1 b = T (H^O)^-1 T^T b, T = diag(R_WO, R_WO).
 Vec6 InertiaInverse::solve(const Vec6& b) const {
-  Vec6 b_O, x_O, x;
-  b_O.head<3>().noalias() = R_WO.transpose() * b.head<3>();
-  b_O.tail<3>().noalias() = R_WO.transpose() * b.tail<3>();
-  x_O.noalias() = H_O_inverse * b_O;
-  x.head<3>().noalias() = R_WO * x_O.head<3>();
-  x.tail<3>().noalias() = R_WO * x_O.tail<3>();
-  return x;
+  return applyRotatedOperator(R_WO, H_O_inverse, b);
 }
 
 // Eq. 8 (grasp points of the actual and the desired object), the pose error and the sums over

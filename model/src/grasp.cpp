@@ -90,12 +90,7 @@ void RigidGraspPseudoInverse::apply(const Mat3& R_WO, const std::vector<Vec3>& p
                                     const Vec6& h_o, VecX& h) const {
   const int n = static_cast<int>(p_oi.size());
   assert(h.size() == 6 * n);
-  Vec6 b_O, y_O, y;
-  b_O.head<3>().noalias() = R_WO.transpose() * h_o.head<3>();
-  b_O.tail<3>().noalias() = R_WO.transpose() * h_o.tail<3>();
-  y_O.noalias() = GGt_O_inverse_ * b_O;
-  y.head<3>().noalias() = R_WO * y_O.head<3>();
-  y.tail<3>().noalias() = R_WO * y_O.tail<3>();
+  const Vec6 y = applyRotatedOperator(R_WO, GGt_O_inverse_, h_o);
   for (int i = 0; i < n; ++i) h.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
 }
 

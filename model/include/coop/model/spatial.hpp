@@ -145,6 +145,18 @@ inline Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
   return v_B;
 }
 
+/// T M T^T v with T = diag(R_AB, R_AB): a 6 x 6 operator given in {B} components (M_B)
+/// applied to a twist, wrench or acceleration v in {A} components (Eq. 48-49 on both sides).
+inline Vec6 applyRotatedOperator(const Mat3& R_AB, const Mat6& M_B, const Vec6& v_A) {
+  Vec6 v_B, w_B, w_A;
+  v_B.head<3>().noalias() = R_AB.transpose() * v_A.head<3>();
+  v_B.tail<3>().noalias() = R_AB.transpose() * v_A.tail<3>();
+  w_B.noalias() = M_B * v_B;
+  w_A.head<3>().noalias() = R_AB * w_B.head<3>();
+  w_A.tail<3>().noalias() = R_AB * w_B.tail<3>();
+  return w_A;
+}
+
 /// Eq. 50, special Case II ({C} fixed in {B}): ^A xd_ac = [I, -p_bc x; 0, I] ^A xd_ab,
 /// p_bc = ^A p_bc (3, {A} components).
 inline Vec6 shiftTwist(const Vec3& p_bc, const Vec6& V_AB) {
