@@ -43,7 +43,8 @@ class Plant {
 ///  - CashKarp54: Cash-Karp 5(4), 6 per step;
 ///  - BogackiShampine32: Bogacki-Shampine 3(2) (odeint's generic error stepper with its
 ///    tableau), 4 per step;
-///  - ShuOsher32: Shu-Osher's SSPRK3 with the embedded trapezoidal rule, 3(2), 3 per step.
+///  - ShuOsher32: Shu-Osher's SSPRK3 with the second-order y + h k3 embedded, 3(2), 3 per
+///    step.
 enum class ReducedStepper { Dopri5, CashKarp54, BogackiShampine32, ShuOsher32 };
 
 /// "dopri5" / "cash_karp54" / "bogacki_shampine32" / "shu_osher32".
