@@ -251,6 +251,41 @@ TEST_CASE("integrateQuaternion: exact rotation by a constant world angular veloc
   CHECK(integrateQuaternion(q, Vec3::Zero(), 0.3).coeffs() == q.coeffs());
 }
 
+TEST_CASE("integrateQuaternion: exact at small angles too (its series branch, half angle < 1e-2)",
+          "[model][spatial]") {
+  Rng rng(kSeed + 11);
+  // Half angles from 1e-9 to 5e-2 rad, on both sides of the branch at 1e-2.
+  for (double half : {1e-9, 1e-6, 1e-4, 3e-3, 9.9e-3, 1.01e-2, 5e-2}) {
+    for (int k = 0; k < 20; ++k) {
+      const Quat q = randomQuat(rng);
+      const Vec3 axis = randomVec3(rng, 1.0).normalized();
+      const double dt = uniform(rng, 1e-4, 1e-2);
+      const Vec3 w = (2.0 * half / dt) * axis;
+      const Quat q1 = integrateQuaternion(q, w, dt);
+      INFO("half angle " << half);
+      CHECK(std::abs(q1.norm() - 1.0) <= 4 * kEps);
+      CHECK(rotationDistance(q1, expRotation(w * dt) * q) <= 16 * kEps);
+    }
+  }
+}
+
+TEST_CASE("normalizedQuaternion: unit and the same direction, near unit norm and far from it",
+          "[model][spatial]") {
+  Rng rng(kSeed + 12);
+  // |q|^2 - 1 from 1e-15 to 0.5, on both sides of the series branch at 1e-6.
+  for (double d : {1e-15, 1e-10, 5e-7, 9.9e-7, 1.01e-6, 1e-3, 0.5}) {
+    for (double sign : {-1.0, 1.0}) {
+      const Quat u = randomQuat(rng);
+      const double scale = std::sqrt(1.0 + sign * d);
+      const Quat q(scale * u.w(), scale * u.x(), scale * u.y(), scale * u.z());
+      const Quat n = normalizedQuaternion(q);
+      INFO("|q|^2 - 1 = " << sign * d);
+      CHECK(std::abs(n.norm() - 1.0) <= 4 * kEps);
+      CHECK((n.coeffs() - u.coeffs()).norm() <= 8 * kEps);
+    }
+  }
+}
+
 TEST_CASE("Eq. 45: composePose equals p_ab + R_ab p_bc and R_ab R_bc", "[model][appendixB]") {
   Rng rng(kSeed + 6);
   for (int k = 0; k < kTrials; ++k) {

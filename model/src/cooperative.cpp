@@ -171,7 +171,9 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
     c.arm_inertia_sum_O += a.inertia_O;
     if (a.isotropic_damping) {
       c.damping_moment_O += a.damping * p;
-      c.damping_second_moment_O.noalias() += (a.damping * p) * p.transpose();
+      // d (|p|^2 I - p p^T) = d S(p) S(p)^T
+      c.damping_inertia_O.noalias() -= (a.damping * p) * p.transpose();
+      c.damping_inertia_O.diagonal().array() += a.damping * p.squaredNorm();
       c.has_isotropic_damping = c.has_isotropic_damping || a.damping != 0.0;
     } else {
       c.has_anisotropic_damping = true;
@@ -189,12 +191,10 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
   // exactly symmetric, as rotateSymmetric expects
   const auto symmetrize = [](Mat3& m) { m = 0.5 * (m + m.transpose()).eval(); };
   symmetrize(c.mass_second_moment_O);
-  symmetrize(c.damping_second_moment_O);
+  symmetrize(c.damping_inertia_O);
   symmetrize(c.arm_inertia_sum_O);
   c.inertia_sum_O = model.object.inertia + c.arm_inertia_sum_O;
   symmetrize(c.inertia_sum_O);
-  c.damping_inertia_O =
-      c.damping_second_moment_O.trace() * Mat3::Identity() - c.damping_second_moment_O;
   // (H^O)^-1: Eq. 14 at R_WO = I, inverted once.
   const ObjectState at_identity;
   const CooperativeInput no_input(model.numArms());
@@ -356,17 +356,16 @@ void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeDa
 
 // Eq. 16: D11 = sum d_i, D21 = sum S_pi d_i, D22 = sum (S_pi d_i S_pi^T + delta_i). For
 // d_i = d I: S d S^T = d (|p|^2 I - p p^T) and S d = S(d p), summed over those arms as the
-// rotated moments R_WO (sum d_i ^O p_oi) and R_WO (sum d_i ^O p_oi ^O p_oi^T) R_WO^T.
+// rotated constants R_WO (sum d_i ^O p_oi) and R_WO (sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T))
+// R_WO^T.
 void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
   Mat3 D21, D22 = c.rot_damping_sum;
   if (c.has_isotropic_damping) {
-    const Vec3 moment = data.R_WO * c.damping_moment_O;
-    Mat3 second;
-    rotateSymmetric(data.R_WO, c.damping_second_moment_O, second);
-    D21 = skew(moment);
-    D22 -= second;
-    D22.diagonal().array() += second.trace();
+    Mat3 inertia;  // R_WO (sum d_i S(^O p_oi) S(^O p_oi)^T) R_WO^T
+    rotateSymmetric(data.R_WO, c.damping_inertia_O, inertia);
+    D21 = skew(data.R_WO * c.damping_moment_O);
+    D22 += inertia;
   } else {
     D21.setZero();
   }

@@ -59,14 +59,10 @@ Vec6 peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W) {
   Motion m_C;
   const Quat q_CW = x_WC.q.conjugate();
-  const Mat3 R_CW = q_CW.toRotationMatrix();
-  m_C.pose.p.noalias() = R_CW * (motion_W.pose.p - x_WC.p);
+  m_C.pose.p = q_CW * (motion_W.pose.p - x_WC.p);
   m_C.pose.q = q_CW * motion_W.pose.q;
-  // Eq. 48-49 inverted (unrotateSpatial, with R_CW formed once)
-  m_C.twist.head<3>().noalias() = R_CW * motion_W.twist.head<3>();
-  m_C.twist.tail<3>().noalias() = R_CW * motion_W.twist.tail<3>();
-  m_C.acceleration.head<3>().noalias() = R_CW * motion_W.acceleration.head<3>();
-  m_C.acceleration.tail<3>().noalias() = R_CW * motion_W.acceleration.tail<3>();
+  m_C.twist = unrotateSpatial(x_WC.q, motion_W.twist);                // Eq. 48 inverted
+  m_C.acceleration = unrotateSpatial(x_WC.q, motion_W.acceleration);  // Eq. 49 inverted
   return m_C;
 }
 

@@ -175,7 +175,6 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   const long steps = std::lround(result.duration / dt);
   const long decimation = std::max(1L, std::lround(s.controller.rate / s.simulation.output_rate));
   const Pose& x_WC = s.controller.constraint_frame;
-  const Mat3 R_WC = x_WC.q.toRotationMatrix();
 
   control::BandLimitedWhiteNoise sensor_noise(s.noise.sensor_power, s.noise.sample_time,
                                               options.seed, 1);
@@ -235,15 +234,13 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     row.tool_orientation_error_C = out.tool_error_C.tail<3>();
     row.tool_wrench = h_e;
     row.measured_wrench = h_e_measured;
-    // {C} -> {W} (Eq. 48-49, rotateSpatial with R_WC formed once)
-    row.reference_wrench << R_WC * reference.wrench.head<3>(), R_WC * reference.wrench.tail<3>();
-    row.reference_position = x_WC.p + R_WC * reference.pose.p;
+    row.reference_wrench = rotateSpatial(x_WC.q, reference.wrench);
+    row.reference_position = x_WC.p + x_WC.q * reference.pose.p;
     row.object = state.pose;
     row.constraint_error = constraint_error;
     row.phase = static_cast<int>(supervisor.phase());
     row.leg = supervisor.legIndex();
-    Vec6 h_e_C;  // unrotateSpatial(x_WC.q, h_e)
-    h_e_C << R_WC.transpose() * h_e.head<3>(), R_WC.transpose() * h_e.tail<3>();
+    const Vec6 h_e_C = unrotateSpatial(x_WC.q, h_e);
     if (k == 0 || switched) metrics.startLeg(row, reference.wrench, supervisor.phase());
     metrics.add(row, tool_C.pose.p, h_e_C, reference.wrench, supervisor.phase());
     const bool output_row = k % decimation == 0;

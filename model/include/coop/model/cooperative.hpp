@@ -140,14 +140,13 @@ struct ArmConstants {
 /// added arm by arm in each evaluation.
 struct ModelConstants {
   std::vector<ArmConstants> arms;
-  double total_mass = 0.0;                      ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
-  Vec3 mass_moment_O = Vec3::Zero();            ///< sum m_i ^O p_oi
-  Mat3 mass_second_moment_O = Mat3::Zero();     ///< sum m_i ^O p_oi ^O p_oi^T
-  Mat3 arm_inertia_sum_O = Mat3::Zero();        ///< sum_i R_OXi J_i R_OXi^T (object components)
-  Mat3 inertia_sum_O = Mat3::Zero();            ///< J_o + arm_inertia_sum_O
-  Vec3 damping_moment_O = Vec3::Zero();         ///< sum d_i ^O p_oi over the isotropic d_i
-  Mat3 damping_second_moment_O = Mat3::Zero();  ///< sum d_i ^O p_oi ^O p_oi^T, isotropic d_i
-  Vec3 stiffness_moment_O = Vec3::Zero();       ///< sum k_i ^O p_oi over the isotropic k_i
+  double total_mass = 0.0;                   ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
+  Vec3 mass_moment_O = Vec3::Zero();         ///< sum m_i ^O p_oi
+  Mat3 mass_second_moment_O = Mat3::Zero();  ///< sum m_i ^O p_oi ^O p_oi^T
+  Mat3 arm_inertia_sum_O = Mat3::Zero();     ///< sum_i R_OXi J_i R_OXi^T (object components)
+  Mat3 inertia_sum_O = Mat3::Zero();         ///< J_o + arm_inertia_sum_O
+  Vec3 damping_moment_O = Vec3::Zero();      ///< sum d_i ^O p_oi over the isotropic d_i
+  Vec3 stiffness_moment_O = Vec3::Zero();    ///< sum k_i ^O p_oi over the isotropic k_i
   Mat3 damping_inertia_O = Mat3::Zero();   ///< sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T), iso d_i
   Mat3 H22_O = Mat3::Identity();           ///< lower-right block of H^O (Eq. 14 at R_WO = I)
   bool has_isotropic_damping = false;      ///< some d_i is a (nonzero) multiple of I
@@ -238,7 +237,8 @@ void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state);
 
 /// Eq. 15 as printed, with C_o22 = S(w) J_o^W (the object's gyroscopic term) and no J_i term.
-/// C xd is right for isotropic J_i; Hdot - 2C is not skew-symmetric.
+/// C xd is right for isotropic J_i; Hdot - 2C is not skew-symmetric. Needs
+/// computeInertiaMatrix (its world sums).
 void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
                                     const ObjectState& state);
 
