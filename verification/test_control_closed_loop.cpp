@@ -4,9 +4,11 @@
 // plunge against the closed-form critically damped response.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "coop/control/environment.hpp"
 #include "coop/sim/scenario_sections.hpp"
+#include "coop/sim/step_adjuster.hpp"
 
 using namespace coop;
 using namespace coop::sim;
@@ -159,6 +161,41 @@ TEST_CASE("Reduced plant: every stepper agrees with a 1000x tighter Dormand-Prin
     // or error weights) is off by orders of magnitude more.
     CHECK(dp < 1e-8);
     CHECK(df < 1e-6);
+  }
+}
+
+TEST_CASE("Reduced plant's step adjuster: odeint's step sizes, capped, without pow()",
+          "[control][sim][stepper]") {
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int order : {2, 3, 5}) {
+    double cap = 1e-3 * (1.0 + 1e-6);
+    CappedStepAdjuster capped(&cap);
+    const boost::numeric::odeint::default_step_adjuster<double, double> odeint_capped(cap);
+    long cases = 0, at_cap = 0;
+    double worst = 0.0;
+    // dt from far below to above the cap, errors from tiny (growth 4.5x) to rejection
+    for (double dt = 1e-5; dt < 1.3e-3; dt *= 1.07) {
+      for (double error = 1e-9; error < 2.0; error *= 1.3) {
+        const double expected = odeint_capped.increase_step(dt, error, order);
+        const double got = capped.increase_step(dt, error, order);
+        worst = std::max(worst, std::abs(got - expected) / cap);
+        ++cases;
+        if (got == cap) ++at_cap;
+        if (error > 1.0)
+          CHECK(capped.decrease_step(dt, error, order - 1) ==
+                odeint_capped.decrease_step(dt, error, order - 1));
+      }
+    }
+    INFO("order " << order << ": " << cases << " cases, " << at_cap << " at the cap, worst "
+                  << worst / eps << " eps of the cap");
+    CHECK(at_cap > cases / 10);  // the cap (and its shortcut) is reached
+    CHECK(worst <= 4.0 * eps);   // pow() and the cube differ by rounding only at the boundary
+    // *cap == 0: odeint's uncapped adjustment exactly
+    cap = 0.0;
+    const boost::numeric::odeint::default_step_adjuster<double, double> odeint_free;
+    for (double error : {1e-9, 1e-3, 0.3, 0.7})
+      CHECK(capped.increase_step(2e-3, error, order) ==
+            odeint_free.increase_step(2e-3, error, order));
   }
 }
 

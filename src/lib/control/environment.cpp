@@ -59,7 +59,7 @@ Vec6 peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W) {
   Motion m_C;
   const Quat q_CW = x_WC.q.conjugate();
-  m_C.pose.p = q_CW * (motion_W.pose.p - x_WC.p);
+  m_C.pose.p = pointInFrame(x_WC, motion_W.pose.p);
   m_C.pose.q = q_CW * motion_W.pose.q;
   m_C.twist = unrotateSpatial(x_WC.q, motion_W.twist);                // Eq. 48 inverted
   m_C.acceleration = unrotateSpatial(x_WC.q, motion_W.acceleration);  // Eq. 49 inverted

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "coop/sim/plant.hpp"
+#include "coop/sim/step_adjuster.hpp"
 
 namespace coop::sim {
 
@@ -70,11 +71,16 @@ class ShuOsher32 : public odeint::explicit_error_generic_rk<3, 3, 3, 2, StateVec
 };
 
 template <class ErrorStepper>
-odeint::controlled_runge_kutta<ErrorStepper> makeControlled(const ReducedPlantOptions& o) {
-  using Controlled = odeint::controlled_runge_kutta<ErrorStepper>;
-  return Controlled(
-      typename Controlled::error_checker_type(o.absolute_tolerance, o.relative_tolerance),
-      typename Controlled::step_adjuster_type(), ErrorStepper());
+using Controlled = odeint::controlled_runge_kutta<
+    ErrorStepper,
+    odeint::default_error_checker<double, odeint::array_algebra, odeint::default_operations>,
+    CappedStepAdjuster>;
+
+template <class ErrorStepper>
+Controlled<ErrorStepper> makeControlled(const ReducedPlantOptions& o, const double* cap) {
+  using C = Controlled<ErrorStepper>;
+  return C(typename C::error_checker_type(o.absolute_tolerance, o.relative_tolerance),
+           CappedStepAdjuster(cap), ErrorStepper());
 }
 
 }  // namespace
@@ -84,25 +90,29 @@ odeint::controlled_runge_kutta<ErrorStepper> makeControlled(const ReducedPlantOp
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 struct ReducedPlant::Stepper {
-  using Dopri5 = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateVector>>;
-  using CashKarp54 = odeint::controlled_runge_kutta<odeint::runge_kutta_cash_karp54<StateVector>>;
-  using BogackiShampine = odeint::controlled_runge_kutta<BogackiShampine32>;
-  using ShuOsher = odeint::controlled_runge_kutta<ShuOsher32>;
+  using Dopri5 = Controlled<odeint::runge_kutta_dopri5<StateVector>>;
+  using CashKarp54 = Controlled<odeint::runge_kutta_cash_karp54<StateVector>>;
+  using BogackiShampine = Controlled<BogackiShampine32>;
+  using ShuOsher = Controlled<ShuOsher32>;
   using Variant = std::variant<Dopri5, CashKarp54, BogackiShampine, ShuOsher>;
-  static Variant make(const ReducedPlantOptions& o) {
+  static Variant make(const ReducedPlantOptions& o, const double* cap) {
     switch (o.stepper) {
       case ReducedStepper::ShuOsher32:
-        return makeControlled<ShuOsher32>(o);
+        return makeControlled<ShuOsher32>(o, cap);
       case ReducedStepper::CashKarp54:
-        return makeControlled<odeint::runge_kutta_cash_karp54<StateVector>>(o);
+        return makeControlled<odeint::runge_kutta_cash_karp54<StateVector>>(o, cap);
       case ReducedStepper::BogackiShampine32:
-        return makeControlled<BogackiShampine32>(o);
+        return makeControlled<BogackiShampine32>(o, cap);
       case ReducedStepper::Dopri5:
         break;
     }
-    return makeControlled<odeint::runge_kutta_dopri5<StateVector>>(o);
+    return makeControlled<odeint::runge_kutta_dopri5<StateVector>>(o, cap);
   }
-  explicit Stepper(const ReducedPlantOptions& o) : controlled(make(o)) {}
+  explicit Stepper(const ReducedPlantOptions& o) : controlled(make(o, &step_cap)) {}
+  /// CappedStepAdjuster's cap: 1e-6 above the current advanceTo interval. Interval lengths
+  /// differ by rounding (4e-14 s at t ~ 200 s), so a cap equal to one interval would split the
+  /// next, slightly longer one.
+  double step_cap = 0.0;
   Variant controlled;
 };
 #pragma GCC diagnostic pop
@@ -186,6 +196,7 @@ void ReducedPlant::advanceTo(double t_end) {
   };
   double t = t_;
   double dt = dt_;
+  stepper_->step_cap = (t_end - t_) * (1.0 + 1e-6);
   std::visit(
       [&](auto& controlled) {
         // The inputs may have jumped at t_: an FSAL derivative is re-evaluated.

@@ -31,12 +31,15 @@ void validate(const ClosedLoopScenario& s) {
 
 namespace {
 
-/// Tool motion (world) from the object state: Eq. 45 and 50 with the tool frame.
+/// The tool's pose and twist (world) from the object state: Eq. 45 and 50 with the tool frame
+/// (rigidGraspMotion without the acceleration, which the loop and the environment do not need).
 Motion toolMotion(const CooperativeModel& model, const ObjectState& s) {
-  Motion object;
-  object.pose = s.pose;
-  object.twist = s.twist;
-  return rigidGraspMotion(object, model.object.tool);
+  Motion tool;
+  const Vec3 p_ot = s.pose.q * model.object.tool.p;
+  tool.pose.p = s.pose.p + p_ot;
+  tool.pose.q = s.pose.q * model.object.tool.q;
+  tool.twist = shiftTwist(p_ot, s.twist);
+  return tool;
 }
 
 double internalWrenchNorm(const std::vector<Vec3>& p_oi, const VecX& h_stacked, VecX& scratch) {
@@ -190,10 +193,8 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     controller.fillInput(t, input);
     input.object_disturbance = held_disturbance;
     for (Vec6& h : input.arm_disturbances) h.setZero();
-    // The tool's pose and twist (Eq. 45, 50); its acceleration is not needed here.
-    const Vec3 p_ot = state.pose.q * model.object.tool.p;
-    const Pose tool{state.pose.p + p_ot, state.pose.q * model.object.tool.q};
-    input.tool_wrench = environment.toolWrench(tool, shiftTwist(p_ot, state.twist));
+    const Motion tool = toolMotion(model, state);
+    input.tool_wrench = environment.toolWrench(tool.pose, tool.twist);
   });
 
   ObjectState state = s.simulation.initial_state;
@@ -211,11 +212,11 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + static_cast<double>(k) * dt;
     const Motion tool_W = toolMotion(model, state);
-    const Motion tool_C = control::motionInFrame(x_WC, tool_W);
+    const Vec3 p_C = control::pointInFrame(x_WC, tool_W.pose.p);  // the tool's ^C position
     const Vec6 h_e = environment.toolWrench(tool_W.pose, tool_W.twist);
     Vec6 h_e_measured = h_e;
     if (result.noise) h_e_measured += sensor_noise.at(t - t0);
-    const bool switched = supervisor.update(t, tool_C.pose.p);
+    const bool switched = supervisor.update(t, p_C);
     const control::ToolReference& reference = supervisor.reference();
     const control::ControllerOutput& out = controller.step(t, state, h_e_measured, reference);
     held_disturbance = result.noise ? object_noise.at(t - t0) : Vec6::Zero();
@@ -234,16 +235,18 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     row.tool_orientation_error_C = out.tool_error_C.tail<3>();
     row.tool_wrench = h_e;
     row.measured_wrench = h_e_measured;
-    row.reference_wrench = rotateSpatial(x_WC.q, reference.wrench);
-    row.reference_position = x_WC.p + x_WC.q * reference.pose.p;
     row.object = state.pose;
     row.constraint_error = constraint_error;
     row.phase = static_cast<int>(supervisor.phase());
     row.leg = supervisor.legIndex();
     const Vec6 h_e_C = unrotateSpatial(x_WC.q, h_e);
     if (k == 0 || switched) metrics.startLeg(row, reference.wrench, supervisor.phase());
-    metrics.add(row, tool_C.pose.p, h_e_C, reference.wrench, supervisor.phase());
+    metrics.add(row, p_C, h_e_C, reference.wrench, supervisor.phase());
     const bool output_row = k % decimation == 0;
+    if (output_row || options.on_step) {  // the reference in {W}: only rows that are kept
+      row.reference_wrench = rotateSpatial(x_WC.q, reference.wrench);
+      row.reference_position = x_WC.p + x_WC.q * reference.pose.p;
+    }
     if (output_row) {
       row.internal_commanded =
           internalWrenchNorm(controller.graspPoints(), out.arm_wrenches_stacked, scratch);

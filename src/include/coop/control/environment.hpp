@@ -50,4 +50,9 @@ Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pos
 /// twist and acceleration rotated into {C} (Eq. 45 inverted, Eq. 48-49 with R_WC^T).
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W);
 
+/// ^C p = R_WC^T (p_W - p_WC): a point (world) in {C}'s components (motionInFrame's position).
+inline Vec3 pointInFrame(const Pose& x_WC, const Vec3& p_W) {
+  return x_WC.q.conjugate() * (p_W - x_WC.p);
+}
+
 }  // namespace coop::control
