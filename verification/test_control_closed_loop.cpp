@@ -188,8 +188,8 @@ TEST_CASE("Reduced plant's step adjuster: odeint's step sizes, capped, without p
     }
     INFO("order " << order << ": " << cases << " cases, " << at_cap << " at the cap, worst "
                   << worst / eps << " eps of the cap");
-    CHECK(at_cap > cases / 10);  // the cap (and its shortcut) is reached
-    CHECK(worst <= 4.0 * eps);   // pow() and the cube differ by rounding only at the boundary
+    CHECK(at_cap > cases / 10);  // the cap is reached (where the shortcut applies)
+    CHECK(worst <= 4.0 * eps);   // pow() and the p-th power differ by rounding at the boundary
     // *cap == 0: odeint's uncapped adjustment exactly
     cap = 0.0;
     const boost::numeric::odeint::default_step_adjuster<double, double> odeint_free;

@@ -109,6 +109,8 @@ struct ReducedPlant::Stepper {
     return makeControlled<odeint::runge_kutta_dopri5<StateVector>>(o, cap);
   }
   explicit Stepper(const ReducedPlantOptions& o) : controlled(make(o, &step_cap)) {}
+  Stepper(const Stepper&) = delete;  // the adjusters point at this object's step_cap
+  Stepper& operator=(const Stepper&) = delete;
   /// CappedStepAdjuster's cap: 1e-6 above the current advanceTo interval. Interval lengths
   /// differ by rounding (4e-14 s at t ~ 200 s), so a cap equal to one interval would split the
   /// next, slightly longer one.

@@ -31,15 +31,12 @@ void validate(const ClosedLoopScenario& s) {
 
 namespace {
 
-/// The tool's pose and twist (world) from the object state: Eq. 45 and 50 with the tool frame
-/// (rigidGraspMotion without the acceleration, which the loop and the environment do not need).
+/// Tool motion (world) from the object state: Eq. 45 and 50 with the tool frame.
 Motion toolMotion(const CooperativeModel& model, const ObjectState& s) {
-  Motion tool;
-  const Vec3 p_ot = s.pose.q * model.object.tool.p;
-  tool.pose.p = s.pose.p + p_ot;
-  tool.pose.q = s.pose.q * model.object.tool.q;
-  tool.twist = shiftTwist(p_ot, s.twist);
-  return tool;
+  Motion object;
+  object.pose = s.pose;
+  object.twist = s.twist;
+  return rigidGraspMotion(object, model.object.tool);
 }
 
 double internalWrenchNorm(const std::vector<Vec3>& p_oi, const VecX& h_stacked, VecX& scratch) {
