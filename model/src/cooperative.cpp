@@ -85,8 +85,8 @@ CooperativeModel makeCooperativeModel(ObjectParameters object, std::vector<ArmPa
 //    multiples of I (then 3 x 3 products become scalar ones: J_i^W = J_i, S(p) d S(p)^T =
 //    d (|p|^2 I - p p^T), S(p) k = S(k p)).
 //  - The sums over the arms that Eq. 14-15 need are mass moments of the grasp points, using
-//    S(p) S(p)^T = |p|^2 I - p p^T and S(p) S(w x p) = (w x p) p^T; the Christoffel rotational
-//    term, linear in J, is evaluated once for the sum of all inertias.
+//    S(p) S(p)^T = |p|^2 I - p p^T: H22 is one rotated constant, R_WO H22^O R_WO^T, and the
+//    Christoffel-consistent C22 is the rotational term of H22 (computeCoriolisMatrix).
 //  - Eq. 13 is solved without a factorization per evaluation: H = T H^O T^T with a constant
 //    H^O (InertiaInverse), inverted once.
 
@@ -109,6 +109,46 @@ inline Mat3 skewTimes(const Vec3& a, const Mat3& A) {
   }
   return r;
 }
+
+/// Christoffel-consistent rotational velocity matrix of one body with world inertia J:
+/// (1/2)(S(w) J - J S(w) - S(J w)); times w it gives w x J w, and Jdot - 2 (this) = S(J w).
+Mat3 rotationalCoriolis(const Mat3& J, const Vec3& w) {
+  const Mat3 SwJ = skewTimes(w, J);
+  return 0.5 * (SwJ + SwJ.transpose() - skew(J * w));  // J S(w) = -(S(w) J)^T, J symmetric
+}
+
+/// A 3 x 3 sum kept in scalars (registers). Accumulating an Eigen Mat3 across loop iterations
+/// kept it on the stack, written by scalar stores and read back by wider vector loads: each
+/// such read stalls until the stores have left the store buffer (store forwarding fails).
+struct Mat3Accumulator {
+  double m[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  void set(const Mat3& a) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] = a(i, j);
+  }
+  void add(const Mat3& a) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] += a(i, j);
+  }
+  void add(const double (&a)[3][3]) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[i][j] += a[i][j];
+  }
+  void addSkew(const Vec3& a) {  // += S(a)
+    m[0][1] -= a[2], m[0][2] += a[1], m[1][0] += a[2];
+    m[1][2] -= a[0], m[2][0] -= a[1], m[2][1] += a[0];
+  }
+  template <class Block>
+  void store(Block&& out) const {
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) out(i, j) = m[i][j];
+  }
+  template <class Block>
+  void storeTransposed(Block&& out) const {
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) out(i, j) = m[j][i];
+  }
+};
 
 /// R A R^T for a symmetric A: a body-frame inertia (or moment) in world components. The
 /// result is exactly symmetric.
@@ -133,14 +173,6 @@ inline Vec3 apply(bool isotropic, double s, const Mat3& M, const Vec3& v) {
   Vec3 r;
   r.noalias() = M * v;
   return r;
-}
-
-/// Christoffel-consistent rotational velocity matrix of one body with world inertia J:
-/// (1/2)(S(w) J - J S(w) - S(J w)); times w it gives w x J w, and Jdot - 2 (this) = S(J w).
-/// Linear in J, so the sum over bodies is this matrix of the summed inertias.
-Mat3 rotationalCoriolis(const Mat3& J, const Vec3& w) {
-  const Mat3 SwJ = skewTimes(w, J);
-  return 0.5 * (SwJ + SwJ.transpose() - skew(J * w));  // J S(w) = -(S(w) J)^T, J symmetric
 }
 
 }  // namespace
@@ -195,12 +227,14 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
   symmetrize(c.arm_inertia_sum_O);
   c.inertia_sum_O = model.object.inertia + c.arm_inertia_sum_O;
   symmetrize(c.inertia_sum_O);
+  // Eq. 14's H22 at R_WO = I: J_o + sum_i (J_i + m_i (|p|^2 I - p p^T))
+  c.H22_O = c.inertia_sum_O - c.mass_second_moment_O;
+  c.H22_O.diagonal().array() += c.mass_second_moment_O.trace();
   // (H^O)^-1: Eq. 14 at R_WO = I, inverted once.
   const ObjectState at_identity;
   const CooperativeInput no_input(model.numArms());
   computeArmKinematics(model, *this, at_identity, no_input);
   computeInertiaMatrix(model, *this);
-  c.H22_O = H.block<3, 3>(3, 3);
   const Eigen::LLT<Mat6> factorization(H);
   llt.H_O_inverse = factorization.solve(Mat6::Identity());
   llt.H_O_inverse = 0.5 * (llt.H_O_inverse + llt.H_O_inverse.transpose()).eval();
@@ -312,31 +346,38 @@ void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
   }
 }
 
-// Eq. 14: H22 = J_o + sum_i (m_i S_pi S_pi^T + J_i) with S S^T = |p|^2 I - p p^T.
+// Eq. 14: H21 = sum m_i S_pi, H22 = J_o + sum_i (m_i S_pi S_pi^T + J_i). Every term rotates
+// with the object (S_pi S_pi^T = R_WO S(^O p_oi) S(^O p_oi)^T R_WO^T, J^W = R_WO J^O R_WO^T), so
+// H22 = R_WO H22^O R_WO^T with the constant H22^O.
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
-  rotateSymmetric(data.R_WO, c.mass_second_moment_O, data.mass_second_moment);
-  rotateSymmetric(data.R_WO, c.inertia_sum_O, data.inertia_sum);  // J_i^W = R_WO J_i^O R_WO^T
-  const Mat3 H21 = skew(data.mass_moment);                        // sum m_i S_pi
-  const Mat3& second = data.mass_second_moment;
-  data.H.block<3, 3>(0, 0) = data.constants.total_mass * Mat3::Identity();
+  const Mat3 H21 = skew(data.mass_moment);
+  Mat3 H22;
+  rotateSymmetric(data.R_WO, c.H22_O, H22);
+  data.H.block<3, 3>(0, 0) = c.total_mass * Mat3::Identity();
   data.H.block<3, 3>(3, 0) = H21;
   data.H.block<3, 3>(0, 3) = H21.transpose();
-  data.H.block<3, 3>(3, 3) = data.inertia_sum - second;
-  data.H.block<3, 3>(3, 3).diagonal().array() += second.trace();
+  data.H.block<3, 3>(3, 3) = H22;
   (void)model;
 }
 
 // Eq. 15, Christoffel-consistent, with the gyroscopic terms of every body:
 // C12 = sum m_i d/dt(S_pi)^T = -S(w x sum m_i p_oi),
-// C22 = sum S_pi m_i d/dt(S_pi)^T + rotC(J_o + sum J_i) = -S(w) sum m_i p_oi p_oi^T + rotC(..).
+// C22 = sum S_pi m_i d/dt(S_pi)^T + rotC(J_o + sum J_i) = -S(w) P + rotC(J), P = sum m_i p_oi
+// p_oi^T, J = J_o + sum J_i. With H22 = J + tr(P) I - P and the identity
+// S(w) A + A S(w) = S(tr(A) w - A w) (A symmetric), -S(w) P = rotC(tr(P) I - P), so
+// C22 = rotC(H22): the rotational term of one body whose {O} inertia H22^O is constant.
 void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state) {
   const Vec3 w = state.twist.tail<3>();
+  const Mat3 H22 = data.H.block<3, 3>(3, 3);
   data.C.block<6, 3>(0, 0).setZero();
-  data.C.block<3, 3>(0, 3) = -skew(w.cross(data.mass_moment));
-  data.C.block<3, 3>(3, 3) =
-      rotationalCoriolis(data.inertia_sum, w) - skewTimes(w, data.mass_second_moment);
+  const Vec3 b = w.cross(data.mass_moment);
+  // -S(b), element by element (a skew temporary went through the stack; see Mat3Accumulator)
+  data.C(0, 3) = 0.0, data.C(0, 4) = b[2], data.C(0, 5) = -b[1];
+  data.C(1, 3) = -b[2], data.C(1, 4) = 0.0, data.C(1, 5) = b[0];
+  data.C(2, 3) = b[1], data.C(2, 4) = -b[0], data.C(2, 5) = 0.0;
+  data.C.block<3, 3>(3, 3) = rotationalCoriolis(H22, w);
   (void)model;
 }
 
@@ -346,12 +387,13 @@ void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeDa
                                     const ObjectState& state) {
   const Vec3 w = state.twist.tail<3>();
   const Mat3 Sw = skew(w);
-  Mat3 J_o_W;
+  Mat3 J_o_W, mass_second_moment;
   rotateSymmetric(data.R_WO, model.object.inertia, J_o_W);
+  rotateSymmetric(data.R_WO, data.constants.mass_second_moment_O, mass_second_moment);
   data.C_as_printed.block<6, 3>(0, 0).setZero();
   data.C_as_printed.block<3, 3>(0, 3).noalias() = Sw * skew(data.mass_moment).transpose();
   data.C_as_printed.block<3, 3>(3, 3).noalias() = Sw * J_o_W;  // C_o22
-  data.C_as_printed.block<3, 3>(3, 3) += skew(data.mass_second_moment * w);
+  data.C_as_printed.block<3, 3>(3, 3) += skew(mass_second_moment * w);
 }
 
 // Eq. 16: D11 = sum d_i, D21 = sum S_pi d_i, D22 = sum (S_pi d_i S_pi^T + delta_i). For
@@ -360,45 +402,63 @@ void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeDa
 // R_WO^T.
 void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
-  Mat3 D21, D22 = c.rot_damping_sum;
+  // D21 and D22 accumulate in scalars (see Mat3Accumulator).
+  Mat3Accumulator D21, D22;
+  D22.set(c.rot_damping_sum);
   if (c.has_isotropic_damping) {
     Mat3 inertia;  // R_WO (sum d_i S(^O p_oi) S(^O p_oi)^T) R_WO^T
     rotateSymmetric(data.R_WO, c.damping_inertia_O, inertia);
-    D21 = skew(data.R_WO * c.damping_moment_O);
-    D22 += inertia;
-  } else {
-    D21.setZero();
+    D21.addSkew(data.R_WO * c.damping_moment_O);
+    D22.add(inertia);
   }
   if (c.has_anisotropic_damping) {
     for (int i = 0; i < model.numArms(); ++i) {
       if (c.arms[i].isotropic_damping) continue;
       const Vec3& p = data.arms[i].p_oi;
-      const Mat3 Sd = skewTimes(p, model.arms[i].damping);  // S_pi d_i
-      D21 += Sd;
+      const Mat3& d = model.arms[i].damping;
+      // S_pi d_i, column j = p x d_j
+      double Sd[3][3];
+      for (int j = 0; j < 3; ++j) {
+        Sd[0][j] = p[1] * d(2, j) - p[2] * d(1, j);
+        Sd[1][j] = p[2] * d(0, j) - p[0] * d(2, j);
+        Sd[2][j] = p[0] * d(1, j) - p[1] * d(0, j);
+      }
+      D21.add(Sd);
       // S d S^T = S (S d)^T (d symmetric): column j is p x (row j of S d)
-      D22 += skewTimes(p, Sd.transpose());
+      for (int j = 0; j < 3; ++j) {
+        D22.m[0][j] += p[1] * Sd[j][2] - p[2] * Sd[j][1];
+        D22.m[1][j] += p[2] * Sd[j][0] - p[0] * Sd[j][2];
+        D22.m[2][j] += p[0] * Sd[j][1] - p[1] * Sd[j][0];
+      }
     }
   }
   data.D.block<3, 3>(0, 0) = c.damping_sum;
-  data.D.block<3, 3>(3, 0) = D21;
-  data.D.block<3, 3>(0, 3) = D21.transpose();
-  data.D.block<3, 3>(3, 3) = D22;
+  D21.store(data.D.block<3, 3>(3, 0));
+  D21.storeTransposed(data.D.block<3, 3>(0, 3));
+  D22.store(data.D.block<3, 3>(3, 3));
 }
 
 // Eq. 17: K = [sum k_i, 0; sum S_pi k_i, sum kappa_i]; S_pi k_i = S(k_i p_oi) for k_i = k I,
 // summed over those arms as S(R_WO sum k_i ^O p_oi).
 void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
-  Mat3 K21 = skew(data.R_WO * c.stiffness_moment_O);
+  Mat3Accumulator K21;
+  K21.addSkew(data.R_WO * c.stiffness_moment_O);
   if (c.has_anisotropic_stiffness) {
     for (int i = 0; i < model.numArms(); ++i) {
       if (c.arms[i].isotropic_stiffness) continue;
-      K21 += skewTimes(data.arms[i].p_oi, model.arms[i].stiffness);
+      const Vec3& p = data.arms[i].p_oi;
+      const Mat3& k = model.arms[i].stiffness;
+      for (int j = 0; j < 3; ++j) {  // column j of S_pi k_i = p x k_j
+        K21.m[0][j] += p[1] * k(2, j) - p[2] * k(1, j);
+        K21.m[1][j] += p[2] * k(0, j) - p[0] * k(2, j);
+        K21.m[2][j] += p[0] * k(1, j) - p[1] * k(0, j);
+      }
     }
   }
   data.K.block<3, 3>(0, 0) = c.stiffness_sum;
   data.K.block<3, 3>(0, 3).setZero();
-  data.K.block<3, 3>(3, 0) = K21;
+  K21.store(data.K.block<3, 3>(3, 0));
   data.K.block<3, 3>(3, 3) = c.rot_stiffness_sum;
 }
 
@@ -458,25 +518,48 @@ namespace {
 
 void computeEquation13Terms(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input) {
+  // Coriolis reads H22 back from data.H: with D and K in between, H's stores have left the
+  // store buffer (scalar stores read back by wider loads stall until they have).
   computeArmKinematics(model, data, state, input);
   computeInertiaMatrix(model, data);
-  computeCoriolisMatrix(model, data, state);
   computeDampingMatrix(model, data);
   computeStiffnessMatrix(model, data);
+  computeCoriolisMatrix(model, data, state);
   computeInputWrenches(model, data, state, input);
 }
 
 // Eq. 13 solved for xdd_o = H^-1 (h_x^d - h_r + h_o^d - J_e^T h_e + h~_x - h_g - C xd - D xd
 // - K (x_o - x_o^d)).
+// The right side of Eq. 13, h_x^d - h_r + h_o^d - J_e^T h_e + h~_x - h_g - [f; t], with
+// [f; t] = C xd + D xd + K (x_o - x_o^d). In force and torque halves: the wrenches were just
+// written as halves, and a 6-wide read of them would load across those stores (a
+// store-forwarding stall; see Mat3Accumulator).
+Vec6 equation13Rhs(const CooperativeData& data, const Vec3& f, const Vec3& t) {
+  const auto force = [](const Vec6& h) { return h.head<3>(); };
+  const auto torque = [](const Vec6& h) { return h.tail<3>(); };
+  Vec6 rhs;
+  rhs.head<3>() = force(data.h_xd) - force(data.h_r) + force(data.h_od) -
+                  force(data.tool_wrench_on_com) + force(data.h_x_tilde) - force(data.h_g) - f;
+  rhs.tail<3>() = torque(data.h_xd) - torque(data.h_r) + torque(data.h_od) -
+                  torque(data.tool_wrench_on_com) + torque(data.h_x_tilde) - torque(data.h_g) - t;
+  return rhs;
+}
+
 const Vec6& solveEquation13(CooperativeData& data, const ObjectState& state) {
-  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde - data.h_g;
-  rhs.noalias() -= data.C.rightCols<3>() * state.twist.tail<3>();  // C has zero left columns
-  rhs.noalias() -= data.D * state.twist;
-  // K = [K11, 0; K21, K22]
-  rhs.head<3>().noalias() -= data.K.block<3, 3>(0, 0) * data.pose_error.head<3>();
-  rhs.tail<3>().noalias() -= data.K.block<3, 3>(3, 0) * data.pose_error.head<3>();
-  rhs.tail<3>().noalias() -= data.K.block<3, 3>(3, 3) * data.pose_error.tail<3>();
-  data.acceleration = data.llt.solve(rhs);
+  const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
+  const Vec3 e_p = data.pose_error.head<3>(), e_o = data.pose_error.tail<3>();
+  // C xd (C has zero left columns), D xd, K (x_o - x_o^d) with K = [K11, 0; K21, K22]
+  Vec3 f, t;
+  f.noalias() = data.C.block<3, 3>(0, 3) * w;
+  t.noalias() = data.C.block<3, 3>(3, 3) * w;
+  f.noalias() += data.D.block<3, 3>(0, 0) * v;
+  f.noalias() += data.D.block<3, 3>(0, 3) * w;
+  t.noalias() += data.D.block<3, 3>(3, 0) * v;
+  t.noalias() += data.D.block<3, 3>(3, 3) * w;
+  f.noalias() += data.K.block<3, 3>(0, 0) * e_p;
+  t.noalias() += data.K.block<3, 3>(3, 0) * e_p;
+  t.noalias() += data.K.block<3, 3>(3, 3) * e_o;
+  data.acceleration = data.llt.solve(equation13Rhs(data, f, t));
   return data.acceleration;
 }
 
@@ -537,10 +620,7 @@ const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, Coopera
       if (!ac.isotropic_stiffness) t += p.cross(model.arms[i].stiffness * e_p);
     }
   }
-  Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com + data.h_x_tilde - data.h_g;
-  rhs.head<3>() -= f;
-  rhs.tail<3>() -= t;
-  data.acceleration = data.llt.solve(rhs);
+  data.acceleration = data.llt.solve(equation13Rhs(data, f, t));
   return data.acceleration;
 }
 

@@ -187,8 +187,6 @@ struct CooperativeData {
   Vec3 p_ot = Vec3::Zero();                ///< tool point relative to the COM, world
   Vec6 pose_error = Vec6::Zero();          ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
   Vec3 mass_moment = Vec3::Zero();         ///< sum m_i p_oi (world)
-  Mat3 mass_second_moment = Mat3::Zero();  ///< sum m_i p_oi p_oi^T (world)
-  Mat3 inertia_sum = Mat3::Zero();         ///< J_o^W + sum J_i^W (world)
   Vec3 arm_inertia_torque = Vec3::Zero();  ///< sum J_i^W alpha_o^d (part of Eq. 18)
 
   Mat6 H = Mat6::Zero();                   ///< Eq. 14 (with J in world components)
@@ -225,20 +223,20 @@ void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
                        const ObjectState& state, const CooperativeInput& input);
 
 /// Eq. 14: H = H_o + sum_i A_i^T M_i A_i with A_i = [I, S_pi^T; 0, I], M_i = diag(m_i, J_i^W),
-/// S_pi = S(p_oi). Also sets the world sums data.mass_second_moment and data.inertia_sum.
+/// S_pi = S(p_oi).
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data);
 
 /// Christoffel-consistent C (Eq. 15 corrected): sum_i A_i^T M_i Adot_i, built with
 /// d/dt S(p_oi) = S(w x p_oi), plus for every body (object and EEs) the rotational term
 /// (1/2)(S(w) J^W - J^W S(w) - S(J^W w)). C xd equals the exact velocity-product wrench
 /// (including the gyroscopic w x J_i w of anisotropic J_i) and Hdot - 2C is skew-symmetric.
-/// Needs computeInertiaMatrix (its world sums).
+/// Equal to rotC(H22) (see the .cpp). Needs computeInertiaMatrix (reads H22 from data.H).
 void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state);
 
 /// Eq. 15 as printed, with C_o22 = S(w) J_o^W (the object's gyroscopic term) and no J_i term.
 /// C xd is right for isotropic J_i; Hdot - 2C is not skew-symmetric. Needs
-/// computeInertiaMatrix (its world sums).
+/// computeArmKinematics.
 void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
                                     const ObjectState& state);
 
