@@ -250,11 +250,13 @@ Vec6 InertiaInverse::solve(const Vec6& b) const {
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
-  data.R_WO = state.pose.q.toRotationMatrix();
-  data.R_WOd = input.desired.pose.q.toRotationMatrix();
-  data.llt.R_WO = data.R_WO;
-  const Mat3& R = data.R_WO;
-  const Mat3& R_d = data.R_WOd;
+  // Used from locals: read back right after toRotationMatrix's scalar stores, data.R_WO's
+  // columns stall (see Mat3Accumulator).
+  const Mat3 R = state.pose.q.toRotationMatrix();
+  const Mat3 R_d = input.desired.pose.q.toRotationMatrix();
+  data.R_WO = R;
+  data.R_WOd = R_d;
+  data.llt.R_WO = R;
   data.p_ot.noalias() = R * model.object.tool.p;
   data.pose_error = poseError(state.pose, input.desired.pose);
   data.mass_moment.noalias() = R * c.mass_moment_O;
