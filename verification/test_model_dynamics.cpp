@@ -255,6 +255,41 @@ TEST_CASE("Eq. 15: Hdot - 2C is skew for the Christoffel-consistent C, not for t
             << smallest_printed_sym << ", " << largest_printed_sym << "] (240 states)\n";
 }
 
+TEST_CASE("Eq. 15: C22 = rotC(H22) equals the body-by-body Christoffel sum", "[model][coriolis]") {
+  // computeCoriolisMatrix forms C22 as the rotational term of H22 alone; the terms it stands
+  // for, assembled here from the world-frame J's and grasp points: -S(w) sum m_i p_oi p_oi^T +
+  // rotC(J_o + sum J_i), rotC(J) = (1/2)(S(w) J - J S(w) - S(J w)).
+  Rng rng(kSeed + 11);
+  double worst = 0.0;
+  for (int n = 1; n <= 8; ++n) {
+    for (bool anisotropic : {false, true}) {
+      for (int k = 0; k < 10; ++k) {
+        const CooperativeModel model = randomModel(rng, n, anisotropic);
+        const ObjectState state = randomState(rng);
+        const CooperativeInput input = randomInput(rng, state, n);
+        CooperativeData data(model);
+        computeReducedModel(model, data, state, input);
+        Mat3 P = Mat3::Zero(), J = data.J_o_W;
+        for (int i = 0; i < n; ++i) {
+          const Vec3& p = data.arms[i].p_oi;
+          P += model.arms[i].mass * p * p.transpose();
+          J += data.arms[i].J_W;
+        }
+        const Vec3 w = state.twist.tail<3>();
+        const Mat3 rotC = 0.5 * (skew(w) * J - J * skew(w) - skew(J * w));
+        const Mat3 expected = rotC - skew(w) * P;
+        const double scale = w.norm() * (J.norm() + P.norm());
+        const double error = (data.C.block<3, 3>(3, 3) - expected).norm() / scale;
+        INFO("N = " << n << ", anisotropic = " << anisotropic << ", sample " << k);
+        CHECK(error <= 64 * kEps);
+        worst = std::max(worst, error);
+      }
+    }
+  }
+  std::cout << "[Eq. 15] C22 = rotC(H22) vs the body-by-body sum: max relative error " << worst
+            << " (160 states)\n";
+}
+
 TEST_CASE("Newton-Euler solver: sanity on a case solvable by hand", "[model][newton-euler]") {
   // One arm grasping at the COM, no springs, no damping, no inputs, at rest: the object falls
   // with m_o g / (m_o + m_1) (the EE body is not under gravity) and the weld carries -m_1 a.
