@@ -134,6 +134,15 @@ struct Mat3Accumulator {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) m[i][j] += a[i][j];
   }
+  /// += S(a) A, column j = a x A_j; A given by its entries A(i, j) (a Mat3, or a lambda).
+  template <class Entries>
+  void addSkewTimes(const Vec3& a, const Entries& A) {
+    for (int j = 0; j < 3; ++j) {
+      m[0][j] += a[1] * A(2, j) - a[2] * A(1, j);
+      m[1][j] += a[2] * A(0, j) - a[0] * A(2, j);
+      m[2][j] += a[0] * A(1, j) - a[1] * A(0, j);
+    }
+  }
   void addSkew(const Vec3& a) {  // += S(a)
     m[0][1] -= a[2], m[0][2] += a[1], m[1][0] += a[2];
     m[1][2] -= a[0], m[2][0] -= a[1], m[2][1] += a[0];
@@ -417,21 +426,11 @@ void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) 
     for (int i = 0; i < model.numArms(); ++i) {
       if (c.arms[i].isotropic_damping) continue;
       const Vec3& p = data.arms[i].p_oi;
-      const Mat3& d = model.arms[i].damping;
-      // S_pi d_i, column j = p x d_j
-      double Sd[3][3];
-      for (int j = 0; j < 3; ++j) {
-        Sd[0][j] = p[1] * d(2, j) - p[2] * d(1, j);
-        Sd[1][j] = p[2] * d(0, j) - p[0] * d(2, j);
-        Sd[2][j] = p[0] * d(1, j) - p[1] * d(0, j);
-      }
-      D21.add(Sd);
-      // S d S^T = S (S d)^T (d symmetric): column j is p x (row j of S d)
-      for (int j = 0; j < 3; ++j) {
-        D22.m[0][j] += p[1] * Sd[j][2] - p[2] * Sd[j][1];
-        D22.m[1][j] += p[2] * Sd[j][0] - p[0] * Sd[j][2];
-        D22.m[2][j] += p[0] * Sd[j][1] - p[1] * Sd[j][0];
-      }
+      Mat3Accumulator Sd;  // S_pi d_i
+      Sd.addSkewTimes(p, model.arms[i].damping);
+      D21.add(Sd.m);
+      // S d S^T = S (S d)^T (d symmetric)
+      D22.addSkewTimes(p, [&Sd](int r, int j) { return Sd.m[j][r]; });
     }
   }
   data.D.block<3, 3>(0, 0) = c.damping_sum;
@@ -449,13 +448,7 @@ void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data
   if (c.has_anisotropic_stiffness) {
     for (int i = 0; i < model.numArms(); ++i) {
       if (c.arms[i].isotropic_stiffness) continue;
-      const Vec3& p = data.arms[i].p_oi;
-      const Mat3& k = model.arms[i].stiffness;
-      for (int j = 0; j < 3; ++j) {  // column j of S_pi k_i = p x k_j
-        K21.m[0][j] += p[1] * k(2, j) - p[2] * k(1, j);
-        K21.m[1][j] += p[2] * k(0, j) - p[0] * k(2, j);
-        K21.m[2][j] += p[0] * k(1, j) - p[1] * k(0, j);
-      }
+      K21.addSkewTimes(data.arms[i].p_oi, model.arms[i].stiffness);  // S_pi k_i
     }
   }
   data.K.block<3, 3>(0, 0) = c.stiffness_sum;
