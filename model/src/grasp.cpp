@@ -6,17 +6,6 @@
 
 namespace coop {
 
-// Eq. 8-10 (= Eq. 45, 50, 51 with {C} fixed in {B})
-Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
-  Motion ee;
-  const Vec3 p_oi = object.pose.q * grasp_O.p;
-  ee.pose.p = object.pose.p + p_oi;           // Eq. 8 (composePose, Eq. 45, with p_oi kept)
-  ee.pose.q = object.pose.q * grasp_O.q;      // Eq. 8
-  ee.twist = shiftTwist(p_oi, object.twist);  // Eq. 9
-  ee.acceleration = shiftAcceleration(p_oi, object.twist, object.acceleration);  // Eq. 10
-  return ee;
-}
-
 // Eq. 11
 Mat6 graspBlock(const Vec3& p_oi) {
   Mat6 G_i = Mat6::Identity();
@@ -42,12 +31,13 @@ Vec6 applyGraspMatrix(const std::vector<Vec3>& p_oi, const VecX& h_stacked) {
 }
 
 namespace {
-// G_i^T y = [y_f + S_i^T y_t; y_t] = [y_f - p_oi x y_t; y_t]
-Vec6 graspBlockTransposeTimes(const Vec3& p_oi, const Vec6& y) {
-  Vec6 h;
-  h.head<3>() = y.head<3>() - p_oi.cross(y.tail<3>());
-  h.tail<3>() = y.tail<3>();
-  return h;
+// G_i^T y = [y_f + S_i^T y_t; y_t] = [y_f - p_oi x y_t; y_t], written into h_i as halves (a
+// 6-vector temporary written as halves and copied at once stalls; see coop::Mat3Accumulator).
+template <class Segment>
+void setGraspBlockTransposeTimes(const Vec3& p_oi, const Vec3& y_f, const Vec3& y_t,
+                                 Segment&& h_i) {
+  h_i.template head<3>() = y_f - p_oi.cross(y_t);
+  h_i.template tail<3>() = y_t;
 }
 }  // namespace
 
@@ -76,7 +66,8 @@ void applyGraspPseudoInverse(const std::vector<Vec3>& p_oi, const Vec6& h_o, Vec
   // closed-form (cofactor) inverse is accurate and cheaper than a factorization.
   y.tail<3>().noalias() = Z.inverse() * (h_o.tail<3>() - inv_n * c.cross(h_o.head<3>()));
   y.head<3>() = inv_n * (h_o.head<3>() + c.cross(y.tail<3>()));
-  for (int i = 0; i < n; ++i) h_stacked.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
+  for (int i = 0; i < n; ++i)
+    setGraspBlockTransposeTimes(p_oi[i], y.head<3>(), y.tail<3>(), h_stacked.segment<6>(6 * i));
 }
 
 RigidGraspPseudoInverse::RigidGraspPseudoInverse(const std::vector<Vec3>& p_oi_O) {
@@ -91,7 +82,8 @@ void RigidGraspPseudoInverse::apply(const Mat3& R_WO, const std::vector<Vec3>& p
   const int n = static_cast<int>(p_oi.size());
   assert(h.size() == 6 * n);
   const Vec6 y = applyRotatedOperator(R_WO, GGt_O_inverse_, h_o);
-  for (int i = 0; i < n; ++i) h.segment<6>(6 * i) = graspBlockTransposeTimes(p_oi[i], y);
+  const Vec3 y_f = y.head<3>(), y_t = y.tail<3>();
+  for (int i = 0; i < n; ++i) setGraspBlockTransposeTimes(p_oi[i], y_f, y_t, h.segment<6>(6 * i));
 }
 
 void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi,
@@ -107,9 +99,11 @@ void applyWeightedGraspPseudoInverse(const std::vector<Vec3>& p_oi,
     GWGt.noalias() += G_i * Winv_Gt;
   }
   const Vec6 y = Eigen::LLT<Mat6>(GWGt).solve(h_o);
-  for (int i = 0; i < n; ++i)
-    h_stacked.segment<6>(6 * i) =
-        Eigen::LLT<Mat6>(weights[i]).solve(graspBlockTransposeTimes(p_oi[i], y));
+  for (int i = 0; i < n; ++i) {
+    Vec6 Gt_y;
+    setGraspBlockTransposeTimes(p_oi[i], y.head<3>(), y.tail<3>(), Gt_y);
+    h_stacked.segment<6>(6 * i) = Eigen::LLT<Mat6>(weights[i]).solve(Gt_y);
+  }
 }
 
 MatX graspPseudoInverse(const std::vector<Vec3>& p_oi) {

@@ -70,7 +70,8 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
   out.acceleration = segment.acceleration;
 }
 
-// Eq. 22 (object model, Eq. 5-6 with the J_e that holds)
+// Eq. 22 (object model, Eq. 5-6 with the J_e that holds). Force and torque formed as halves
+// and written once: a 6-wide read of halves just stored stalls (see coop::Mat3Accumulator).
 Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
                            const Vec6& object_acceleration, const Vec6& h_e) {
   const Mat3 R_WO = state.pose.q.toRotationMatrix();
@@ -79,11 +80,14 @@ Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& sta
   const auto J_o_W = [&](const Vec3& x) -> Vec3 {
     return R_WO * (model.object.inertia * (R_WO.transpose() * x));
   };
+  const Vec3 f_e = h_e.head<3>();
+  const Vec3 p_ot = R_WO * model.object.tool.p;
+  // H_o xdd + h_g + J_e^T h_e (force), H_o xdd + C_o xd + J_e^T h_e (torque)
+  const Vec3 force = model.object.mass * (object_acceleration.head<3>() - model.gravity) + f_e;
+  const Vec3 torque =
+      J_o_W(object_acceleration.tail<3>()) + w.cross(J_o_W(w)) + h_e.tail<3>() + p_ot.cross(f_e);
   Vec6 h_o;
-  h_o.head<3>() = model.object.mass * object_acceleration.head<3>();         // H_o xdd
-  h_o.tail<3>() = J_o_W(object_acceleration.tail<3>()) + w.cross(J_o_W(w));  // + C_o xd
-  h_o.head<3>() -= model.object.mass * model.gravity;                        // + h_g
-  h_o += shiftWrench(R_WO * model.object.tool.p, h_e);                       // + J_e^T h_e
+  h_o << force, torque;
   return h_o;
 }
 

@@ -21,7 +21,17 @@ using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 /// Eq. 8-10: motion of end-effector frame {X_i} rigidly grasped at ^O x_i (pose of {X_i} in
 /// {O}) from the object's motion (pose, twist, acceleration of {O} in {W}).
 /// Eq. 8 is Eq. 45, Eq. 9 is Eq. 50 and Eq. 10 is Eq. 51 with {A} = {W}, {B} = {O}, {C} = {X_i}.
-Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O);
+/// (Inline: it is in every control step and every reduced-plant evaluation, and a Motion
+/// returned through memory is copied by wider loads than its halves were stored with.)
+inline Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
+  Motion ee;
+  const Vec3 p_oi = object.pose.q * grasp_O.p;
+  ee.pose.p = object.pose.p + p_oi;           // Eq. 8 (composePose, Eq. 45, with p_oi kept)
+  ee.pose.q = object.pose.q * grasp_O.q;      // Eq. 8
+  ee.twist = shiftTwist(p_oi, object.twist);  // Eq. 9
+  ee.acceleration = shiftAcceleration(p_oi, object.twist, object.acceleration);  // Eq. 10
+  return ee;
+}
 
 /// G_i = [I, 0; S(p_oi), I] (6 x 6), p_oi in world components (Eq. 11).
 Mat6 graspBlock(const Vec3& p_oi);

@@ -15,7 +15,8 @@ namespace coop::sim {
 class CappedStepAdjuster : public boost::numeric::odeint::default_step_adjuster<double, double> {
  public:
   using Base = boost::numeric::odeint::default_step_adjuster<double, double>;
-  explicit CappedStepAdjuster(const double* cap) : cap_(cap) {}
+  /// No cap by default (odeint default-constructs its adjuster argument; clang instantiates it).
+  explicit CappedStepAdjuster(const double* cap = &no_cap_) : cap_(cap) {}
   double decrease_step(double dt, double error, int error_order) {
     m_max_dt = *cap_;
     return Base::decrease_step(dt, error, error_order);
@@ -39,6 +40,7 @@ class CappedStepAdjuster : public boost::numeric::odeint::default_step_adjuster<
   }
 
  private:
+  static constexpr double no_cap_ = 0.0;
   const double* cap_;
 };
 
