@@ -250,8 +250,8 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
 }
 
 // H^-1 b = T (H^O)^-1 T^T b, T = diag(R_WO, R_WO).
-Vec6 InertiaInverse::solve(const Vec6& b) const {
-  return applyRotatedOperator(R_WO, H_O_inverse, b);
+void InertiaInverse::solve(const Vec6& b, Vec6& x) const {
+  applyRotatedOperator(R_WO, H_O_inverse, b, x);
 }
 
 // Eq. 8 (grasp points of the actual and the desired object), the pose error and the sums over
@@ -540,6 +540,43 @@ Vec6 equation13Rhs(const CooperativeData& data, const Vec3& f, const Vec3& t) {
   return rhs;
 }
 
+/// The inputs of Eq. 13's right side summed, h_x^d - h_r + h_o^d + h~_x - h_g - J_e^T h_e, in
+/// force and torque halves: the terms of computeInputWrenches, but with one cross product per
+/// arm (p_oi x the arm's summed force) instead of one per term. What the matrix-free
+/// evaluation needs; computeInputWrenches keeps the terms apart.
+void inputWrenchSum(const CooperativeModel& model, const CooperativeData& data,
+                    const CooperativeInput& input, Vec3& force, Vec3& torque) {
+  const ModelConstants& c = data.constants;
+  const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
+  const Vec3 a_d = input.desired.acceleration.head<3>();
+  const Vec3 alpha_d = input.desired.acceleration.tail<3>();
+  Vec3 f = input.object_disturbance.head<3>() - input.tool_wrench.head<3>() +
+           model.object.mass * model.gravity;  // h~_o - J_e^T h_e - h_g (force)
+  Vec3 t = input.object_disturbance.tail<3>() - input.tool_wrench.tail<3>() -
+           data.p_ot.cross(input.tool_wrench.head<3>());
+  for (int i = 0; i < model.numArms(); ++i) {
+    const ArmParameters& arm = model.arms[i];
+    const ArmConstants& ac = c.arms[i];
+    const Vec3& p = data.arms[i].p_oi;
+    const Vec3& p_d = data.arms[i].p_oi_desired;
+    const Vec6& h_d = input.arm_wrenches[i];
+    const Vec6& h_t = input.arm_disturbances[i];
+    const Vec3 u_d = w_d.cross(p_d);
+    // Eq. 18 - Eq. 19 + Eq. 20 + Eq. 21: the forces at grasp point i
+    const Vec3 f_i =
+        armInertiaDampingForce(arm, ac, a_d + alpha_d.cross(p_d) + w_d.cross(u_d), v_d + u_d) -
+        apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, p - p_d) + h_d.head<3>() +
+        h_t.head<3>();
+    f += f_i;
+    t += p.cross(f_i) + h_d.tail<3>() + h_t.tail<3>();
+  }
+  // Eq. 18's torque part over all arms: sum J_i^W alpha^d + delta_i w^d
+  t += data.R_WO * (c.arm_inertia_sum_O * (data.R_WO.transpose() * alpha_d)) +
+       c.rot_damping_sum * w_d;
+  force = f;
+  torque = t;
+}
+
 const Vec6& solveEquation13(CooperativeData& data, const ObjectState& state) {
   const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
   const Vec3 e_p = data.pose_error.head<3>(), e_o = data.pose_error.tail<3>();
@@ -554,7 +591,7 @@ const Vec6& solveEquation13(CooperativeData& data, const ObjectState& state) {
   f.noalias() += data.K.block<3, 3>(0, 0) * e_p;
   t.noalias() += data.K.block<3, 3>(3, 0) * e_p;
   t.noalias() += data.K.block<3, 3>(3, 3) * e_o;
-  data.acceleration = data.llt.solve(equation13Rhs(data, f, t));
+  data.llt.solve(equation13Rhs(data, f, t), data.acceleration);
   return data.acceleration;
 }
 
@@ -584,7 +621,8 @@ const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, Coopera
                                           const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
   computeArmKinematics(model, data, state, input);
-  computeInputWrenches(model, data, state, input);
+  Vec3 f_in, t_in;
+  inputWrenchSum(model, data, input, f_in, t_in);
   const Mat3& R = data.R_WO;
   const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
   const Vec3 w_O = R.transpose() * w;
@@ -615,7 +653,9 @@ const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, Coopera
       if (!ac.isotropic_stiffness) t += p.cross(model.arms[i].stiffness * e_p);
     }
   }
-  data.acceleration = data.llt.solve(equation13Rhs(data, f, t));
+  Vec6 rhs;
+  rhs << f_in - f, t_in - t;
+  data.llt.solve(rhs, data.acceleration);
   return data.acceleration;
 }
 

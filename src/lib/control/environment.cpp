@@ -33,12 +33,11 @@ PeelingEnvironment::PeelingEnvironment(const PeelingEnvironmentParameters& param
     : parameters_(parameters), R_WC_(parameters.surface.q.toRotationMatrix()) {}
 
 // Eq. 36 (DESIGN §6)
-Vec6 PeelingEnvironment::toolWrench(const Pose& tool_W, const Vec6& tool_twist_W) const {
+Vec6 PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v) const {
   const PeelingEnvironmentParameters& p = parameters_;
   Vec6 h_e = Vec6::Zero();
-  const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, tool_W.p);
+  const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, p_Wt);
   if (d_m == 0.0) return h_e;
-  const Vec3 v = tool_twist_W.head<3>();
   const double vx_C = R_WC_.col(0).dot(v), vz_C = R_WC_.col(2).dot(v);  // tangential, in {C}
   const double speed = std::sqrt(vx_C * vx_C + vz_C * vz_C);
   // On the tool, in {C}:
@@ -53,7 +52,7 @@ Vec6 PeelingEnvironment::toolWrench(const Pose& tool_W, const Vec6& tool_twist_W
 
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W,
                        const Vec6& tool_twist_W) {
-  return PeelingEnvironment(p).toolWrench(tool_W, tool_twist_W);
+  return PeelingEnvironment(p).toolWrench(tool_W.p, tool_twist_W.head<3>());
 }
 
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W) {

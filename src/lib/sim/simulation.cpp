@@ -39,6 +39,16 @@ Motion toolMotion(const CooperativeModel& model, const ObjectState& s) {
   return rigidGraspMotion(object, model.object.tool);
 }
 
+/// The tool point's position and velocity (world) from the object state: Eq. 8-9 with the
+/// tool's position, what the environment (Eq. 36) needs at every derivative evaluation.
+struct ToolPoint {
+  Vec3 p_Wt, v_Wt;
+};
+ToolPoint toolPoint(const CooperativeModel& model, const ObjectState& s) {
+  const Vec3 p_ot = s.pose.q * model.object.tool.p;
+  return {s.pose.p + p_ot, s.twist.head<3>() + s.twist.tail<3>().cross(p_ot)};
+}
+
 double internalWrenchNorm(const std::vector<Vec3>& p_oi, const VecX& h_stacked, VecX& scratch) {
   applyInternalWrenchProjector(p_oi, h_stacked, scratch);
   return scratch.norm();
@@ -190,8 +200,8 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     controller.fillInput(t, input);
     input.object_disturbance = held_disturbance;
     for (Vec6& h : input.arm_disturbances) h.setZero();
-    const Motion tool = toolMotion(model, state);
-    input.tool_wrench = environment.toolWrench(tool.pose, tool.twist);
+    const ToolPoint tool = toolPoint(model, state);
+    input.tool_wrench = environment.toolWrench(tool.p_Wt, tool.v_Wt);
   });
 
   ObjectState state = s.simulation.initial_state;
@@ -208,9 +218,9 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   double constraint_error = 0.0;  // of `state` (0 at the start)
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + static_cast<double>(k) * dt;
-    const Motion tool_W = toolMotion(model, state);
-    const Vec3 p_C = control::pointInFrame(x_WC, tool_W.pose.p);  // the tool's ^C position
-    const Vec6 h_e = environment.toolWrench(tool_W.pose, tool_W.twist);
+    const ToolPoint tool_W = toolPoint(model, state);
+    const Vec3 p_C = control::pointInFrame(x_WC, tool_W.p_Wt);  // the tool's ^C position
+    const Vec6 h_e = environment.toolWrench(tool_W.p_Wt, tool_W.v_Wt);
     Vec6 h_e_measured = h_e;
     if (result.noise) h_e_measured += sensor_noise.at(t - t0);
     const bool switched = supervisor.update(t, p_C);
@@ -228,7 +238,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
 
     TrajectorySample row;
     row.t = t;
-    row.tool_position = tool_W.pose.p;
+    row.tool_position = tool_W.p_Wt;
     row.tool_orientation_error_C = out.tool_error_C.tail<3>();
     row.tool_wrench = h_e;
     row.measured_wrench = h_e_measured;

@@ -76,7 +76,8 @@ CheckResult checkReducedVsNewtonEuler(const CheckContext& context) {
         const Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com +
                          data.h_x_tilde - data.h_g - data.D * state.twist -
                          data.K * data.pose_error;
-        const Vec6 acc_printed = data.llt.solve(rhs - data.C_as_printed * state.twist);
+        Vec6 acc_printed;
+        data.llt.solve(rhs - data.C_as_printed * state.twist, acc_printed);
         (anisotropic ? printed_c_aniso : printed_c_iso)
             .update(relativeError(acc_printed, ne.object_acceleration), at);
         ++r.samples;

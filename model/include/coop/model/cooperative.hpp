@@ -166,8 +166,10 @@ struct ModelConstants {
 /// object). Its inverse is computed once (CooperativeData's constructor); each evaluation sets
 /// R_WO, and solve(b) = T (H^O)^-1 T^T b.
 struct InertiaInverse {
-  /// Solves H x = b (6, world components) for the current R_WO.
-  Vec6 solve(const Vec6& b) const;
+  /// Solves H x = b (6, world components) for the current R_WO. x is an output argument: a
+  /// Vec6 returned through memory and copied into place would be read back by wider loads than
+  /// its halves were stored with, which stalls (see coop::Mat3Accumulator).
+  void solve(const Vec6& b, Vec6& x) const;
 
   Mat6 H_O_inverse = Mat6::Identity();  ///< (H^O)^-1, constant
   Mat3 R_WO = Mat3::Identity();         ///< object orientation of the current evaluation
@@ -204,7 +206,7 @@ struct CooperativeData {
   double storage = 0.0;                    ///< V of Eq. 27
 
   /// H^-1 for the current orientation (see InertiaInverse; computeArmKinematics sets it):
-  /// llt.solve(b) solves H x = b.
+  /// llt.solve(b, x) solves H x = b.
   InertiaInverse llt;
 };
 
@@ -269,9 +271,10 @@ const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& 
 /// products with xd and with the pose error are evaluated as wrenches (C xd = [w x (w x b);
 /// w x (H22 w)], D xd = sum_i A_i^T D_i A_i xd, K (x_o - x_o^d) over the arms) and H^-1 is
 /// applied through InertiaInverse. The same xdd_o as forwardAcceleration (to rounding) at a
-/// fraction of the cost: what the reduced plant's integrator calls. Fills the kinematics of
-/// computeArmKinematics, the input wrenches of computeInputWrenches and data.acceleration;
-/// leaves H, C, D, K as they were.
+/// fraction of the cost: what the reduced plant's integrator calls. The input wrenches enter
+/// summed (one cross product per arm), not term by term. Fills the kinematics of
+/// computeArmKinematics and data.acceleration; leaves H, C, D, K and computeInputWrenches'
+/// separate terms as they were.
 const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, CooperativeData& data,
                                           const ObjectState& state, const CooperativeInput& input);
 

@@ -32,8 +32,9 @@ double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_
 class PeelingEnvironment {
  public:
   explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
-  /// h_e (6, world, about the tool point) for the tool frame's pose and twist (world).
-  Vec6 toolWrench(const Pose& tool_W, const Vec6& tool_twist_W) const;
+  /// h_e (6, world, about the tool point) for the tool point's position p_Wt and velocity
+  /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on.
+  Vec6 toolWrench(const Vec3& p_Wt, const Vec3& v_Wt) const;
   const PeelingEnvironmentParameters& parameters() const { return parameters_; }
 
  private:
@@ -42,7 +43,7 @@ class PeelingEnvironment {
 };
 
 /// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
-/// PeelingEnvironment(parameters).toolWrench(tool_W, tool_twist_W).
+/// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>()).
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,
                        const Vec6& tool_twist_W);
 
