@@ -59,6 +59,7 @@ void CentralizedController::reset() {
 }
 
 void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
+  // Everything read before `out` is written: out may be segment.
   const Vec3 a = segment.acceleration.head<3>();
   const Vec3 alpha = segment.acceleration.tail<3>();
   const Vec3 v = segment.twist.head<3>();
@@ -105,8 +106,7 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
     out.object_target.acceleration.setZero();
     has_target_ = true;
   } else {
-    const Motion previous = out.object_target;
-    extrapolateMotion(previous, t - out.t, out.object_target);
+    extrapolateMotion(out.object_target, t - out.t, out.object_target);  // in place
   }
   out.t = t;
 

@@ -33,11 +33,13 @@ PeelingEnvironment::PeelingEnvironment(const PeelingEnvironmentParameters& param
     : parameters_(parameters), R_WC_(parameters.surface.q.toRotationMatrix()) {}
 
 // Eq. 36 (DESIGN §6)
-Vec6 PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v) const {
+void PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v, Vec6& h_e) const {
   const PeelingEnvironmentParameters& p = parameters_;
-  Vec6 h_e = Vec6::Zero();
   const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, p_Wt);
-  if (d_m == 0.0) return h_e;
+  if (d_m == 0.0) {
+    h_e.setZero();
+    return;
+  }
   const double vx_C = R_WC_.col(0).dot(v), vz_C = R_WC_.col(2).dot(v);  // tangential, in {C}
   const double speed = std::sqrt(vx_C * vx_C + vz_C * vz_C);
   // On the tool, in {C}:
@@ -47,12 +49,13 @@ Vec6 PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v) const {
   // h_e = -(wrench on the tool), world components.
   h_e.head<3>().noalias() = -(R_WC_ * force_on_tool_C);
   h_e.tail<3>() = -torque_on_tool_C_y * R_WC_.col(1);
-  return h_e;
 }
 
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W,
                        const Vec6& tool_twist_W) {
-  return PeelingEnvironment(p).toolWrench(tool_W.p, tool_twist_W.head<3>());
+  Vec6 h_e;
+  PeelingEnvironment(p).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e);
+  return h_e;
 }
 
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W) {

@@ -201,7 +201,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     input.object_disturbance = held_disturbance;
     for (Vec6& h : input.arm_disturbances) h.setZero();
     const ToolPoint tool = toolPoint(model, state);
-    input.tool_wrench = environment.toolWrench(tool.p_Wt, tool.v_Wt);
+    environment.toolWrench(tool.p_Wt, tool.v_Wt, input.tool_wrench);
   });
 
   ObjectState state = s.simulation.initial_state;
@@ -220,7 +220,8 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     const double t = t0 + static_cast<double>(k) * dt;
     const ToolPoint tool_W = toolPoint(model, state);
     const Vec3 p_C = control::pointInFrame(x_WC, tool_W.p_Wt);  // the tool's ^C position
-    const Vec6 h_e = environment.toolWrench(tool_W.p_Wt, tool_W.v_Wt);
+    Vec6 h_e;
+    environment.toolWrench(tool_W.p_Wt, tool_W.v_Wt, h_e);
     Vec6 h_e_measured = h_e;
     if (result.noise) h_e_measured += sensor_noise.at(t - t0);
     const bool switched = supervisor.update(t, p_C);

@@ -104,7 +104,8 @@ class CentralizedController {
 
 /// The constant-acceleration extrapolation of a motion segment by tau >= 0:
 /// p + v tau + a tau^2/2, v + a tau; q rotated by the mean angular velocity w + alpha tau/2
-/// over tau (exact for alpha parallel to w); w + alpha tau; acceleration unchanged.
+/// over tau (exact for alpha parallel to w); w + alpha tau; acceleration unchanged. `out` may be
+/// `segment` (extrapolation in place).
 void extrapolateMotion(const Motion& segment, double tau, Motion& out);
 
 /// Eq. 22 on the object model: h_o^t = H_o xdd_o^t + C_o xd_o + h_g + J_e^T h_e.

@@ -33,8 +33,10 @@ class PeelingEnvironment {
  public:
   explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
   /// h_e (6, world, about the tool point) for the tool point's position p_Wt and velocity
-  /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on.
-  Vec6 toolWrench(const Vec3& p_Wt, const Vec3& v_Wt) const;
+  /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on. h_e is an output
+  /// argument: the plants call this at every derivative evaluation, and a Vec6 returned through
+  /// memory is copied by wider loads than its halves were stored with, which stalls.
+  void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const;
   const PeelingEnvironmentParameters& parameters() const { return parameters_; }
 
  private:
@@ -43,7 +45,7 @@ class PeelingEnvironment {
 };
 
 /// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
-/// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>()).
+/// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e).
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,
                        const Vec6& tool_twist_W);
 
