@@ -20,35 +20,6 @@ double rotationalSpringPotential(double kappa, const Quat& q, const Quat& q_d) {
   return 4.0 * kappa * (1.0 - std::abs(q_e.w()));
 }
 
-// dq = [cos(theta/2); sin(theta/2) w/|w|], theta = |w| dt; below theta/2 = 1e-2 cos and
-// sin(x)/x from their series (terms to x^8 and x^6: truncation below 1e-21, so the same to
-// rounding, without the two library calls).
-Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt) {
-  const double x2 = 0.25 * dt * dt * w_world.squaredNorm();  // half^2
-  if (x2 == 0.0) return q;
-  double c, s_over_speed;  // cos(half), sin(half) / speed
-  if (x2 < 1e-4) {
-    // Horner with the reciprocals as constants: a division per term is a chain of ~15-cycle
-    // divisions (they took 3 % of the paper scenario's time: the controller's desired motion
-    // is extrapolated at every derivative evaluation).
-    constexpr double k2 = 1.0 / 2.0, k6 = 1.0 / 6.0, k12 = 1.0 / 12.0, k20 = 1.0 / 20.0;
-    constexpr double k30 = 1.0 / 30.0, k42 = 1.0 / 42.0, k56 = 1.0 / 56.0;
-    c = 1.0 - k2 * x2 * (1.0 - k12 * x2 * (1.0 - k30 * x2 * (1.0 - k56 * x2)));
-    s_over_speed = 0.5 * dt * (1.0 - k6 * x2 * (1.0 - k20 * x2 * (1.0 - k42 * x2)));
-  } else {
-    const double speed = w_world.norm(), half = 0.5 * speed * dt;
-    c = std::cos(half);
-    s_over_speed = std::sin(half) / speed;
-  }
-  // dq (x) q = (c q_w - u . q_v, c q_v + q_w u + u x q_v), u = sin(half) w/|w|, in scalars
-  const double ux = s_over_speed * w_world.x(), uy = s_over_speed * w_world.y(),
-               uz = s_over_speed * w_world.z();
-  const double qw = q.w(), qx = q.x(), qy = q.y(), qz = q.z();
-  return normalizedQuaternion(
-      Quat(c * qw - (ux * qx + uy * qy + uz * qz), c * qx + qw * ux + (uy * qz - uz * qy),
-           c * qy + qw * uy + (uz * qx - ux * qz), c * qz + qw * uz + (ux * qy - uy * qx)));
-}
-
 // Eq. 45
 Pose composePose(const Pose& x_AB, const Pose& x_BC) {
   Pose x_AC;

@@ -47,6 +47,7 @@ CentralizedController::CentralizedController(const CooperativeModel& model,
                                              const ControllerParameters& parameters)
     : model_(model),
       parameters_(parameters),
+      R_WC_(parameters.constraint_frame.q.toRotationMatrix()),
       period_(1.0 / parameters.rate),
       p_oi_(model.arms.size(), Vec3::Zero()),
       grasp_pseudo_inverse_(graspPointsInObject(model)),
@@ -116,8 +117,8 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
   object_measured.twist = measured.twist;
   object_measured.acceleration = out.object_acceleration_target;  // best estimate: last command
   const Motion tool_W = rigidGraspMotion(object_measured, model_.object.tool);
-  out.tool_C = motionInFrame(x_WC, tool_W);
-  out.tool_wrench_C = unrotateSpatial(x_WC.q, h_e_measured);
+  motionInFrame(x_WC, R_WC_, tool_W, out.tool_C);
+  out.tool_wrench_C = unrotateSpatial(R_WC_, h_e_measured);
   out.tool_error_C = toolPoseError(out.tool_C.pose, reference_C.pose);
 
   // 3. Eq. 4
@@ -125,7 +126,7 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
       hybridImpedanceAcceleration(parameters_.hic, out.tool_C, out.tool_wrench_C, reference_C);
 
   // 4. Eq. 26: {C} -> {W} (Eq. 49), tool -> COM (Eq. 51 with p = p_o - p_t = -p_ot).
-  out.tool_acceleration_target = rotateSpatial(x_WC.q, out.tool_acceleration_target_C);
+  out.tool_acceleration_target = rotateSpatial(R_WC_, out.tool_acceleration_target_C);
   const Vec3 p_ot = measured.pose.q * model_.object.tool.p;
   out.object_acceleration_target =
       shiftAcceleration(-p_ot, tool_W.twist, out.tool_acceleration_target);

@@ -139,12 +139,12 @@ void ReducedPlant::setInputFunction(InputFunction inputs) {
 
 namespace {
 
-ObjectState unpack(const ReducedPlant::StateVector& x) {
-  ObjectState s;
+/// The object state of the integrator's state x (13), its quaternion normalized. Into `s`, a
+/// preallocated state at every derivative evaluation: no default-initialized copy overwritten.
+inline void unpack(const ReducedPlant::StateVector& x, ObjectState& s) {
   s.pose.p = Vec3(x[0], x[1], x[2]);
   s.pose.q = normalizedQuaternion(Quat(x[3], x[4], x[5], x[6]));
   for (int j = 0; j < 6; ++j) s.twist[j] = x[7 + j];
-  return s;
 }
 
 }  // namespace
@@ -175,7 +175,8 @@ void ReducedPlant::initialize(double t0, const ObjectState& state) {
 // State derivative: [v; qdot; a; alpha] with qdot = 1/2 [0; w] (x) q and [a; alpha] of Eq. 13.
 void ReducedPlant::derivative(const StateVector& x, StateVector& dxdt, double t) {
   ++evaluations_;
-  const ObjectState s = unpack(x);
+  ObjectState& s = stage_state_;
+  unpack(x, s);
   inputs_(t, s, input_);
   const Vec6& acc = forwardAccelerationMatrixFree(model_, data_, s, input_);
   const double qw = x[3], qx = x[4], qy = x[5], qz = x[6];
@@ -228,8 +229,11 @@ void ReducedPlant::advanceTo(double t_end) {
       },
       stepper_->controlled);
   // Keep the quaternion unit.
-  const double n = std::sqrt(x_[3] * x_[3] + x_[4] * x_[4] + x_[5] * x_[5] + x_[6] * x_[6]);
-  for (int j = 3; j < 7; ++j) x_[j] /= n;
+  const Quat q = normalizedQuaternion(Quat(x_[3], x_[4], x_[5], x_[6]));
+  x_[3] = q.w();
+  x_[4] = q.x();
+  x_[5] = q.y();
+  x_[6] = q.z();
   for (double v : x_)
     if (!std::isfinite(v))
       throw std::runtime_error("reduced plant: non-finite state at t = " + std::to_string(t_end) +
@@ -239,11 +243,14 @@ void ReducedPlant::advanceTo(double t_end) {
 }
 
 ObjectState ReducedPlant::objectState() const {
-  return unpack(x_);
+  ObjectState s;
+  unpack(x_, s);
+  return s;
 }
 
 void ReducedPlant::graspWrenches(std::vector<Vec6>& h) {
-  const ObjectState s = unpack(x_);
+  ObjectState s;
+  unpack(x_, s);
   inputs_(t_, s, input_);
   // forwardDynamics without H, C, D, K: Eq. 13's acceleration, then Eq. 7-10 and Eq. 38
   const Vec6& acceleration = forwardAccelerationMatrixFree(model_, data_, s, input_);

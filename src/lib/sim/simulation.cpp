@@ -185,6 +185,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   const long steps = std::lround(result.duration / dt);
   const long decimation = std::max(1L, std::lround(s.controller.rate / s.simulation.output_rate));
   const Pose& x_WC = s.controller.constraint_frame;
+  const Mat3 R_WC = x_WC.q.toRotationMatrix();
 
   control::BandLimitedWhiteNoise sensor_noise(s.noise.sensor_power, s.noise.sample_time,
                                               options.seed, 1);
@@ -219,7 +220,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   for (long k = 0; k <= steps; ++k) {
     const double t = t0 + static_cast<double>(k) * dt;
     const ToolPoint tool_W = toolPoint(model, state);
-    const Vec3 p_C = control::pointInFrame(x_WC, tool_W.p_Wt);  // the tool's ^C position
+    const Vec3 p_C = control::pointInFrame(x_WC, R_WC, tool_W.p_Wt);  // the tool's ^C position
     Vec6 h_e;
     environment.toolWrench(tool_W.p_Wt, tool_W.v_Wt, h_e);
     Vec6 h_e_measured = h_e;
@@ -247,13 +248,13 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
     row.constraint_error = constraint_error;
     row.phase = static_cast<int>(supervisor.phase());
     row.leg = supervisor.legIndex();
-    const Vec6 h_e_C = unrotateSpatial(x_WC.q, h_e);
+    const Vec6 h_e_C = unrotateSpatial(R_WC, h_e);
     if (k == 0 || switched) metrics.startLeg(row, reference.wrench, supervisor.phase());
     metrics.add(row, p_C, h_e_C, reference.wrench, supervisor.phase());
     const bool output_row = k % decimation == 0;
     if (output_row || options.on_step) {  // the reference in {W}: only rows that are kept
-      row.reference_wrench = rotateSpatial(x_WC.q, reference.wrench);
-      row.reference_position = x_WC.p + x_WC.q * reference.pose.p;
+      row.reference_wrench = rotateSpatial(R_WC, reference.wrench);
+      row.reference_position = x_WC.p + R_WC * reference.pose.p;
     }
     if (output_row) {
       row.internal_commanded =

@@ -96,7 +96,36 @@ inline Quat normalizedQuaternion(const Quat& q) {
 }
 
 /// Integrate a unit quaternion over dt with a constant world angular velocity w (exact).
-Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt);
+/// Inline: the controller extrapolates its desired motion at every derivative evaluation, and
+/// a Quat returned through memory is read back with wider loads than it was stored with.
+/// dq = [cos(theta/2); sin(theta/2) w/|w|], theta = |w| dt; below theta/2 = 1e-2 cos and
+/// sin(x)/x from their series (terms to x^8 and x^6: truncation below 1e-21, so the same to
+/// rounding, without the two library calls).
+inline Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt) {
+  const double x2 = 0.25 * dt * dt * w_world.squaredNorm();  // half^2
+  if (x2 == 0.0) return q;
+  double c, s_over_speed;  // cos(half), sin(half) / speed
+  if (x2 < 1e-4) {
+    // Horner with the reciprocals as constants: a division per term is a chain of ~15-cycle
+    // divisions (they took 3 % of the paper scenario's time: the controller's desired motion
+    // is extrapolated at every derivative evaluation).
+    constexpr double k2 = 1.0 / 2.0, k6 = 1.0 / 6.0, k12 = 1.0 / 12.0, k20 = 1.0 / 20.0;
+    constexpr double k30 = 1.0 / 30.0, k42 = 1.0 / 42.0, k56 = 1.0 / 56.0;
+    c = 1.0 - k2 * x2 * (1.0 - k12 * x2 * (1.0 - k30 * x2 * (1.0 - k56 * x2)));
+    s_over_speed = 0.5 * dt * (1.0 - k6 * x2 * (1.0 - k20 * x2 * (1.0 - k42 * x2)));
+  } else {
+    const double speed = w_world.norm(), half = 0.5 * speed * dt;
+    c = std::cos(half);
+    s_over_speed = std::sin(half) / speed;
+  }
+  // dq (x) q = (c q_w - u . q_v, c q_v + q_w u + u x q_v), u = sin(half) w/|w|, in scalars
+  const double ux = s_over_speed * w_world.x(), uy = s_over_speed * w_world.y(),
+               uz = s_over_speed * w_world.z();
+  const double qw = q.w(), qx = q.x(), qy = q.y(), qz = q.z();
+  return normalizedQuaternion(
+      Quat(c * qw - (ux * qx + uy * qy + uz * qz), c * qx + qw * ux + (uy * qz - uz * qy),
+           c * qy + qw * uy + (uz * qx - ux * qz), c * qz + qw * uz + (ux * qy - uy * qx)));
+}
 
 // ----------------------------------------------------------------------------------------
 // Appendix B. Three frames {A}, {B}, {C}. x_AB is {B} in {A}, x_BC is {C} in {B}. Twists and
@@ -129,20 +158,26 @@ Motion composeMotion(const Motion& M_AB, const Motion& M_BC);
 /// Eq. 48-49, special Case I ({B} not moving in {A}): rotate a twist or an acceleration of {C}
 /// in {B} (B components) into {A} components: diag(R_AB, R_AB) v. (Inline, like the other
 /// special cases below: they are in every control step.)
-inline Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B) {
-  const Mat3 R = q_AB.toRotationMatrix();
+inline Vec6 rotateSpatial(const Mat3& R_AB, const Vec6& v_B) {
   Vec6 v_A;
-  v_A.head<3>().noalias() = R * v_B.head<3>();
-  v_A.tail<3>().noalias() = R * v_B.tail<3>();
+  v_A.head<3>().noalias() = R_AB * v_B.head<3>();
+  v_A.tail<3>().noalias() = R_AB * v_B.tail<3>();
   return v_A;
 }
+/// rotateSpatial with the rotation as a quaternion.
+inline Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B) {
+  return rotateSpatial(Mat3(q_AB.toRotationMatrix()), v_B);
+}
 /// The inverse of rotateSpatial: diag(R_AB^T, R_AB^T) v.
-inline Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
-  const Mat3 R = q_AB.toRotationMatrix();
+inline Vec6 unrotateSpatial(const Mat3& R_AB, const Vec6& v_A) {
   Vec6 v_B;
-  v_B.head<3>().noalias() = R.transpose() * v_A.head<3>();
-  v_B.tail<3>().noalias() = R.transpose() * v_A.tail<3>();
+  v_B.head<3>().noalias() = R_AB.transpose() * v_A.head<3>();
+  v_B.tail<3>().noalias() = R_AB.transpose() * v_A.tail<3>();
   return v_B;
+}
+/// unrotateSpatial with the rotation as a quaternion.
+inline Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
+  return unrotateSpatial(Mat3(q_AB.toRotationMatrix()), v_A);
 }
 
 /// T M T^T v with T = diag(R_AB, R_AB): a 6 x 6 operator given in {B} components (M_B)

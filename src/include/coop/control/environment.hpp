@@ -9,6 +9,9 @@
 // tool point.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "coop/model/spatial.hpp"
 
 namespace coop::control {
@@ -24,6 +27,12 @@ struct PeelingEnvironmentParameters {
 /// finite, or the surface pose is not finite with a unit quaternion.
 void validate(const PeelingEnvironmentParameters& parameters);
 
+/// ^C y of the tool point p_Wt (world), clipped at 0: the depth below the surface {C} at p_WC
+/// with normal y_WC = R_WC e_y (3 each, world).
+inline double depthBelowSurface(const Vec3& y_WC, const Vec3& p_WC, const Vec3& p_Wt) {
+  return std::max(0.0, y_WC.dot(p_Wt - p_WC));
+}
+
 /// d_m = max(0, ^C y_t) for the tool point p_Wt (world).
 double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_Wt);
 
@@ -34,8 +43,9 @@ class PeelingEnvironment {
   explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
   /// h_e (6, world, about the tool point) for the tool point's position p_Wt and velocity
   /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on. h_e is an output
-  /// argument: the plants call this at every derivative evaluation, and a Vec6 returned through
-  /// memory is copied by wider loads than its halves were stored with, which stalls.
+  /// argument, and the function inline: the plants call this at every derivative evaluation,
+  /// and a Vec6 returned through memory, or a Vec3 argument stored just before the call, is
+  /// read with wider loads than it was stored with, which stalls.
   void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const;
   const PeelingEnvironmentParameters& parameters() const { return parameters_; }
 
@@ -43,6 +53,25 @@ class PeelingEnvironment {
   PeelingEnvironmentParameters parameters_;
   Mat3 R_WC_;
 };
+
+// Eq. 36 (DESIGN §6)
+inline void PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v, Vec6& h_e) const {
+  const PeelingEnvironmentParameters& p = parameters_;
+  const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, p_Wt);
+  if (d_m == 0.0) {
+    h_e.setZero();
+    return;
+  }
+  const double vx_C = R_WC_.col(0).dot(v), vz_C = R_WC_.col(2).dot(v);  // tangential, in {C}
+  const double speed = std::sqrt(vx_C * vx_C + vz_C * vz_C);
+  // On the tool, in {C}:
+  const Vec3 force_on_tool_C(-p.force_coefficient * d_m * vx_C, -p.normal_coefficient * d_m * speed,
+                             -p.force_coefficient * d_m * vz_C);
+  const double torque_on_tool_C_y = -p.torque_coefficient * d_m * speed;  // about ^C y only
+  // h_e = -(wrench on the tool), world components.
+  h_e.head<3>().noalias() = -(R_WC_ * force_on_tool_C);
+  h_e.tail<3>() = -torque_on_tool_C_y * R_WC_.col(1);
+}
 
 /// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
 /// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e).
@@ -52,10 +81,18 @@ Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pos
 /// Pose, twist and acceleration of a frame fixed in {W} ({C}) seen from {C}: ^C x = x_WC^-1 x,
 /// twist and acceleration rotated into {C} (Eq. 45 inverted, Eq. 48-49 with R_WC^T).
 Motion motionInFrame(const Pose& x_WC, const Motion& motion_W);
+/// motionInFrame into `m_C` with R_WC (3 x 3) formed once by the caller (x_WC is constant in
+/// a run: the controller and the simulation loop keep its rotation matrix).
+void motionInFrame(const Pose& x_WC, const Mat3& R_WC, const Motion& motion_W, Motion& m_C);
 
-/// ^C p = R_WC^T (p_W - p_WC): a point (world) in {C}'s components (motionInFrame's position).
+/// ^C p = R_WC^T (p_W - p_WC): a point (world) in {C}'s components (motionInFrame's position),
+/// with R_WC (3 x 3) formed once by the caller.
+inline Vec3 pointInFrame(const Pose& x_WC, const Mat3& R_WC, const Vec3& p_W) {
+  return R_WC.transpose() * (p_W - x_WC.p);
+}
+/// pointInFrame with R_WC formed from x_WC.
 inline Vec3 pointInFrame(const Pose& x_WC, const Vec3& p_W) {
-  return x_WC.q.conjugate() * (p_W - x_WC.p);
+  return pointInFrame(x_WC, x_WC.q.toRotationMatrix(), p_W);
 }
 
 }  // namespace coop::control

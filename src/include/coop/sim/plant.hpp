@@ -90,6 +90,7 @@ class ReducedPlant final : public Plant {
   CooperativeInput input_;
   InputFunction inputs_;
   StateVector x_{};
+  ObjectState stage_state_;  ///< derivative()'s object state (preallocated)
   double t_ = 0.0;
   double dt_ = 0.0;
   long evaluations_ = 0;
