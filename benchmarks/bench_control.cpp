@@ -2,12 +2,13 @@
 // inverse dynamics Eq. 22 + distribution Eq. 23 + coordination Eq. 24; goal <= 1 us median, no
 // heap allocation), and the wall time of the paper's 200 s scenario (noise off) on each plant
 // with the real-time factor (goals: reduced >= 1000x real time, >= 100x faster than the
-// reference). Medians of repetitions.
+// reference). Medians and minima of repetitions; the scenario prints each repetition.
 //
 //   build/coop_bench --benchmark_filter=Control
 //   build/coop_bench --benchmark_filter=Scenario     (the reference takes minutes)
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,15 @@ using namespace coop;
 using namespace coop::verification;
 
 constexpr int kStates = 16;
+
+/// The fastest repetition, reported next to Google Benchmark's mean and median: on a shared
+/// host other load only ever adds time, so the minimum is the least disturbed measurement
+/// (the median is the typical one). Google Benchmark applies a statistic to the counters too,
+/// so BM_Scenario, whose real-time factor would then be the slowest repetition's, prints its
+/// repetitions instead.
+double minimum(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::min_element(v.begin(), v.end());
+}
 
 std::string sourceRoot() {
   const std::string file = __FILE__;
@@ -60,7 +70,10 @@ void BM_ControlStep(benchmark::State& st) {
   }
   st.counters["arms"] = s.model.numArms();
 }
-BENCHMARK(BM_ControlStep)->Repetitions(15)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ControlStep)
+    ->Repetitions(15)
+    ->ComputeStatistics("min", minimum)
+    ->ReportAggregatesOnly(true);
 
 void BM_Scenario(benchmark::State& st) {
   const sim::ClosedLoopScenario& s = paperScenario();
@@ -86,9 +99,8 @@ BENCHMARK(BM_Scenario)
     ->ArgName("plant")
     ->Arg(static_cast<int>(sim::PlantKind::Reduced))
     ->Iterations(1)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
-    ->Unit(benchmark::kSecond);
+    ->Repetitions(9)
+    ->Unit(benchmark::kSecond);  // every repetition shown, with its own real-time factor
 BENCHMARK(BM_Scenario)
     ->ArgName("plant")
     ->Arg(static_cast<int>(sim::PlantKind::Reference))
