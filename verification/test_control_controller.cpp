@@ -55,7 +55,8 @@ TEST_CASE("Inverse dynamics round trip: forwardDynamics returns xdd_o^t", "[cont
     const ObjectState state = verification::randomState(rng);
     const Vec6 xdd_t = verification::randomVec6(rng, 3.0);
     const Vec6 h_e = verification::randomVec6(rng, 20.0);
-    const Vec6 h_o = objectInverseDynamics(model, state, xdd_t, h_e);
+    const Vec6 h_o =
+        objectInverseDynamics(model, state, state.pose.q.toRotationMatrix(), xdd_t, h_e);
     std::vector<Vec3> p_oi;
     for (const ArmParameters& a : model.arms) p_oi.push_back(state.pose.q * a.grasp.p);
     VecX h(6 * n);

@@ -75,8 +75,7 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
 // Eq. 22 (object model, Eq. 5-6 with the J_e that holds). Force and torque formed as halves
 // and written once: a 6-wide read of halves just stored stalls (see coop::Mat3Accumulator).
 Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
-                           const Vec6& object_acceleration, const Vec6& h_e) {
-  const Mat3 R_WO = state.pose.q.toRotationMatrix();
+                           const Mat3& R_WO, const Vec6& object_acceleration, const Vec6& h_e) {
   const Vec3 w = state.twist.tail<3>();
   // J_o^W x = R_WO J_o R_WO^T x, applied to vectors
   const auto J_o_W = [&](const Vec3& x) -> Vec3 {
@@ -116,7 +115,9 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
   object_measured.pose = measured.pose;
   object_measured.twist = measured.twist;
   object_measured.acceleration = out.object_acceleration_target;  // best estimate: last command
-  const Motion tool_W = rigidGraspMotion(object_measured, model_.object.tool);
+  const Mat3 R_WO = measured.pose.q.toRotationMatrix();
+  const Vec3 p_ot = R_WO * model_.object.tool.p;
+  const Motion tool_W = rigidGraspMotion(object_measured, model_.object.tool, p_ot);
   motionInFrame(x_WC, R_WC_, tool_W, out.tool_C);
   out.tool_wrench_C = unrotateSpatial(R_WC_, h_e_measured);
   out.tool_error_C = toolPoseError(out.tool_C.pose, reference_C.pose);
@@ -127,17 +128,15 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
 
   // 4. Eq. 26: {C} -> {W} (Eq. 49), tool -> COM (Eq. 51 with p = p_o - p_t = -p_ot).
   out.tool_acceleration_target = rotateSpatial(R_WC_, out.tool_acceleration_target_C);
-  const Vec3 p_ot = measured.pose.q * model_.object.tool.p;
   out.object_acceleration_target =
       shiftAcceleration(-p_ot, tool_W.twist, out.tool_acceleration_target);
 
   // 5. Eq. 22
   out.object_wrench_target =
-      objectInverseDynamics(model_, measured, out.object_acceleration_target, h_e_measured);
+      objectInverseDynamics(model_, measured, R_WO, out.object_acceleration_target, h_e_measured);
 
   // 6. Eq. 23
   const int n = model_.numArms();
-  const Mat3 R_WO = measured.pose.q.toRotationMatrix();
   for (int i = 0; i < n; ++i) p_oi_[i].noalias() = R_WO * model_.arms[i].grasp.p;
   if (parameters_.distribution == LoadDistribution::Weighted)
     applyWeightedGraspPseudoInverse(p_oi_, parameters_.distribution_weights,

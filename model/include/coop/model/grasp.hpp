@@ -23,14 +23,19 @@ using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 /// Eq. 8 is Eq. 45, Eq. 9 is Eq. 50 and Eq. 10 is Eq. 51 with {A} = {W}, {B} = {O}, {C} = {X_i}.
 /// (Inline: it is in every control step and every reduced-plant evaluation, and a Motion
 /// returned through memory is copied by wider loads than its halves were stored with.)
-inline Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
+/// `p_oi` (3, world) = R_WO ^O p_oi, the grasp point relative to {O}'s origin, when the caller
+/// has it (the controller forms R_WO once per step).
+inline Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O, const Vec3& p_oi) {
   Motion ee;
-  const Vec3 p_oi = object.pose.q * grasp_O.p;
   ee.pose.p = object.pose.p + p_oi;           // Eq. 8 (composePose, Eq. 45, with p_oi kept)
   ee.pose.q = object.pose.q * grasp_O.q;      // Eq. 8
   ee.twist = shiftTwist(p_oi, object.twist);  // Eq. 9
   ee.acceleration = shiftAcceleration(p_oi, object.twist, object.acceleration);  // Eq. 10
   return ee;
+}
+/// rigidGraspMotion with p_oi = q_WO ^O p_oi.
+inline Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O) {
+  return rigidGraspMotion(object, grasp_O, object.pose.q * grasp_O.p);
 }
 
 /// G_i = [I, 0; S(p_oi), I] (6 x 6), p_oi in world components (Eq. 11).

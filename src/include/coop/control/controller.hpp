@@ -109,8 +109,10 @@ class CentralizedController {
 /// `segment` (extrapolation in place).
 void extrapolateMotion(const Motion& segment, double tau, Motion& out);
 
-/// Eq. 22 on the object model: h_o^t = H_o xdd_o^t + C_o xd_o + h_g + J_e^T h_e.
+/// Eq. 22 on the object model: h_o^t = H_o xdd_o^t + C_o xd_o + h_g + J_e^T h_e (6, world,
+/// about the COM), for the object acceleration (6, world) and h_e (6, world, about the tool
+/// point). R_WO (3 x 3) is state.pose.q's rotation, formed once by the caller.
 Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
-                           const Vec6& object_acceleration, const Vec6& h_e);
+                           const Mat3& R_WO, const Vec6& object_acceleration, const Vec6& h_e);
 
 }  // namespace coop::control
