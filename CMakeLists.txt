@@ -38,19 +38,41 @@ if(COOP_NATIVE)
   endif()
 endif()
 
-add_subdirectory(model)
-# Layers, bottom up (DESIGN §8): model <- reference <- src (library coop_core + CLI coop)
-# <- verification. Nothing below includes anything above it.
-foreach(layer reference src)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
-endforeach()
+include(GNUInstallDirs)
 
+# Layers, bottom up, one folder and one target each (docs/design.md): model (Eigen only) <-
+# control (the controller; Eigen + model) and io (scenario files; yaml-cpp + model) <-
+# reference (Simbody) <- sim (plants, closed loop, outputs) <- verification <- app (the `coop`
+# command). Nothing lower includes or links anything higher: the CTest `layers` checks it.
 if(COOP_BUILD_TESTS)
   enable_testing()
 endif()
-add_subdirectory(verification)  # its suite only with COOP_BUILD_TESTS
+foreach(layer model control io reference sim verification app)
+  add_subdirectory(${layer})
+endforeach()
+
+# The same rule over the link interfaces, at configure time: a coop target may link only the
+# coop targets of the layers below it.
+function(coop_check_layer_links target)
+  get_target_property(libraries ${target} LINK_LIBRARIES)
+  foreach(library IN LISTS libraries)
+    string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" library "${library}")
+    if(library MATCHES "^coop_" AND NOT library IN_LIST ARGN)
+      message(FATAL_ERROR "layering: ${target} links ${library}; it may link only: ${ARGN}")
+    endif()
+  endforeach()
+endfunction()
+coop_check_layer_links(coop_model)
+coop_check_layer_links(coop_control coop_model)
+coop_check_layer_links(coop_io coop_model)
+coop_check_layer_links(coop_reference coop_model)
+coop_check_layer_links(coop_sim coop_model coop_control coop_io coop_reference)
+coop_check_layer_links(coop_verification coop_model coop_control coop_io coop_reference coop_sim
+                       coop_test_support)
+if(COOP_BUILD_TESTS)
+  add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DCOOP_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+                               ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
+endif()
 
 if(COOP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)

@@ -1,7 +1,7 @@
 # coop_bench: one Google Benchmark binary from benchmarks/bench_*.cpp. bench_main.cpp holds
 # main(), which refuses a build with assertions (no NDEBUG) and records the build type in the
 # benchmark context. Files that need a layer are globbed in only when that layer's target
-# exists: bench_reference.cpp needs coop_reference, bench_control.cpp needs coop_core.
+# exists: bench_reference.cpp needs coop_reference, bench_control.cpp needs coop_sim.
 find_package(benchmark REQUIRED)
 
 file(GLOB coop_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
@@ -11,8 +11,8 @@ if(TARGET coop_reference)
 else()
   list(FILTER coop_bench_sources EXCLUDE REGEX "/bench_reference\\.cpp$")
 endif()
-if(TARGET coop_core)
-  list(APPEND coop_bench_libs coop_core)
+if(TARGET coop_sim)
+  list(APPEND coop_bench_libs coop_sim)
 else()
   list(FILTER coop_bench_sources EXCLUDE REGEX "/bench_control\\.cpp$")
 endif()

@@ -1,4 +1,4 @@
-// The controller (src/control): one control step for N = 3 (HIC Eq. 4 + frames Eq. 25-26 +
+// The controller (control/): one control step for N = 3 (HIC Eq. 4 + frames Eq. 25-26 +
 // inverse dynamics Eq. 22 + distribution Eq. 23 + coordination Eq. 24; goal <= 1 us median, no
 // heap allocation), and the wall time of the paper's 200 s scenario (noise off) on each plant
 // with the real-time factor (goals: reduced >= 1000x real time, >= 100x faster than the

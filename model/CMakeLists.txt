@@ -1,7 +1,10 @@
 # coop_model: the reduced cooperative model (Eq. 13-21), grasp matrix (11-12) and Appendix B.
 # Depends on Eigen only.
-add_library(coop_model STATIC src/spatial.cpp src/grasp.cpp src/cooperative.cpp)
-target_include_directories(coop_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(coop_model src/spatial.cpp src/grasp.cpp src/cooperative.cpp)
+target_include_directories(coop_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(coop::model ALIAS coop_model)
+set_target_properties(coop_model PROPERTIES EXPORT_NAME model)
 target_link_libraries(coop_model PUBLIC Eigen3::Eigen)
 target_compile_features(coop_model PUBLIC cxx_std_17)
 # COOP_NATIVE (top-level CMakeLists.txt): a target that includes these headers must be compiled

@@ -8,16 +8,16 @@ add_library(coop_test_support STATIC support/random_system.cpp support/newton_eu
 target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(coop_test_support PUBLIC coop_model)
 
-# The library behind `coop verify` (issue 5): the check framework, the report writers and the
-# checks (verification/lib). The Catch2 suite verify_tests asserts the same check functions the
-# report runs; the `coop` binary links it for its verify command (linked from here because this
-# directory is configured after src/; CMP0079 allows it).
-if(TARGET coop_core AND TARGET coop_reference)
+# coop_verification (coop::verification): the check framework, the report writers and the checks
+# behind `coop verify` and `coop golden` (verification/lib). The Catch2 suite verify_tests
+# asserts the same check functions the report runs.
+if(TRUE)
   file(GLOB coop_verification_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/src/*.cpp)
-  add_library(coop_verification STATIC ${coop_verification_sources})
+  add_library(coop_verification ${coop_verification_sources})
+  add_library(coop::verification ALIAS coop_verification)
+  set_target_properties(coop_verification PROPERTIES EXPORT_NAME verification)
   target_include_directories(coop_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
-  # (nlohmann_json comes with coop_core; its imported target is local to src/.)
-  target_link_libraries(coop_verification PUBLIC coop_core coop_reference coop_test_support)
+  target_link_libraries(coop_verification PUBLIC coop_sim coop_reference coop_test_support)
   # The git revision at configure time: the report's fallback when git is not available at run
   # time (read-only command).
   execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -30,9 +30,6 @@ if(TARGET coop_core AND TARGET coop_reference)
     coop_verification PRIVATE COOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
                               COOP_GIT_REVISION="${coop_configure_git_revision}"
                               COOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(TARGET coop)
-    target_link_libraries(coop PRIVATE coop_verification)
-  endif()
 endif()
 
 if(NOT COOP_BUILD_TESTS)
@@ -65,14 +62,14 @@ catch_discover_tests(model_alloc_tests TEST_PREFIX "model_alloc_tests:" PROPERTI
 if(TARGET coop_reference)
   coop_add_test_suite(reference_tests test_reference_ coop_reference)
 endif()
-if(TARGET coop_core)
-  coop_add_test_suite(io_tests test_io_ coop_core)
-  coop_add_test_suite(control_tests test_control_ coop_core)
+if(TARGET coop_sim)
+  coop_add_test_suite(io_tests test_io_ coop_io)
+  coop_add_test_suite(control_tests test_control_ coop_sim)
   # The controller's allocation guard interposes the allocators: its own executable.
   add_executable(control_alloc_tests alloc/test_control_alloc.cpp alloc/allocation_counter.cpp)
-  target_link_libraries(control_alloc_tests PRIVATE coop_catch_main coop_test_support coop_core)
+  target_link_libraries(control_alloc_tests PRIVATE coop_catch_main coop_test_support coop_sim)
   catch_discover_tests(control_alloc_tests TEST_PREFIX "control_alloc_tests:" PROPERTIES TIMEOUT 600)
-  coop_add_test_suite(verify_tests test_verify_ coop_core)
+  coop_add_test_suite(verify_tests test_verify_ coop_sim)
 endif()
 # io_tests run the `coop` binary and read the fixtures.
 if(TARGET io_tests)
@@ -87,7 +84,7 @@ endif()
 if(TARGET reference_tests AND TARGET coop_verification)
   target_link_libraries(reference_tests PRIVATE coop_verification)
 endif()
-if(TARGET coop AND TARGET coop_verification)
+if(TARGET coop_verification)  # the `coop` target (app/) is defined after this folder
   # `coop verify --quick` is part of CTest (issue 5: <= 1 minute on the project machine).
   # The printed-equation records the reference suites write (to their working directory, this
   # build directory, unless COOP_RESULTS_DIR is set) fill the report's table when present.

@@ -3,7 +3,7 @@
 // q = [w, x, y, z] with qdot = 1/2 [0; w] (x) q (world angular velocity), the quaternion
 // renormalized after every step. Steps are fitted exactly into each advanceTo interval, so a
 // zero-order-held input that changes between advanceTo calls is integrated exactly as held.
-// Not the simulation layer's integrator (src/ has its own); verification only.
+// Not the simulation layer's integrator (sim/ has its own); verification only.
 #pragma once
 
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "coop/io/eval_json.hpp"
+#include "eval_json.hpp"
 
 #include <stdexcept>
 
 #include "coop/io/input_error.hpp"
-#include "coop/io/json.hpp"
 #include "coop/reference/reference_model.hpp"
+#include "json.hpp"
 
-namespace coop::io {
+namespace coop::cli {
 
 nlohmann::json reducedEvalToJson(const CooperativeModel& model, const ObjectState& state,
                                  const CooperativeInput& input) {
@@ -44,7 +44,7 @@ nlohmann::json referenceEvalToJson(const CooperativeModel& model, const ObjectSt
   return reference;
 }
 
-nlohmann::json evalToJson(const Scenario& scenario, const EvalState& state) {
+nlohmann::json evalToJson(const io::Scenario& scenario, const io::EvalState& state) {
   nlohmann::json document;
   document["arms"] = scenario.model.numArms();
   document["reduced"] = reducedEvalToJson(scenario.model, state.object, state.input);
@@ -53,9 +53,9 @@ nlohmann::json evalToJson(const Scenario& scenario, const EvalState& state) {
   } catch (const std::invalid_argument& e) {
     // The reference refuses parameters Simbody cannot represent (e.g. an inertia that is not
     // a rigid body's); the message names the key.
-    throw InputError(scenario.path, "", e.what());
+    throw io::InputError(scenario.path, "", e.what());
   }
   return document;
 }
 
-}  // namespace coop::io
+}  // namespace coop::cli

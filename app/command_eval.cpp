@@ -3,9 +3,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "coop/io/eval_json.hpp"
 #include "coop/io/eval_state.hpp"
 #include "coop/io/scenario.hpp"
+#include "eval_json.hpp"
 
 namespace coop::cli {
 
@@ -21,7 +21,7 @@ void runEvalCommand(const EvalOptions& options) {
   const io::Scenario scenario = io::loadScenario(options.scenario_path);
   const io::EvalState state = io::loadState(options.state_path, scenario.model);
   // Everything is validated and computed before the first byte goes to stdout.
-  const std::string text = io::evalToJson(scenario, state).dump(options.indent);
+  const std::string text = evalToJson(scenario, state).dump(options.indent);
   std::cout << text << '\n' << std::flush;
 }
 

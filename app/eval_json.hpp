@@ -12,7 +12,7 @@
 #include "coop/io/scenario.hpp"
 #include "coop/model/cooperative.hpp"
 
-namespace coop::io {
+namespace coop::cli {
 
 /// Evaluates the reduced model at one state (forwardDynamics of Eq. 13, the printed C of
 /// Eq. 15, the storage V of Eq. 27) and returns the "reduced" member of the eval document.
@@ -27,6 +27,6 @@ nlohmann::json reducedEvalToJson(const CooperativeModel& model, const ObjectStat
 nlohmann::json referenceEvalToJson(const CooperativeModel& model, const ObjectState& state,
                                    const CooperativeInput& input);
 
-nlohmann::json evalToJson(const Scenario& scenario, const EvalState& state);
+nlohmann::json evalToJson(const io::Scenario& scenario, const io::EvalState& state);
 
-}  // namespace coop::io
+}  // namespace coop::cli

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-namespace coop::io {
+namespace coop::cli {
 
 /// A vector (or any matrix, flattened column-major) as a JSON list of numbers.
 template <class Derived>
@@ -36,4 +36,4 @@ nlohmann::json vectorListToJson(const std::vector<Vector>& vectors) {
   return list;
 }
 
-}  // namespace coop::io
+}  // namespace coop::cli
