@@ -17,13 +17,19 @@ else()
   list(FILTER coop_bench_sources EXCLUDE REGEX "/bench_control\\.cpp$")
 endif()
 
+# The random systems of verification/support: its library, or (tests not configured) its source
+# built into the target itself.
+function(coop_use_random_systems target)
+  if(TARGET coop_test_support)
+    target_link_libraries(${target} PRIVATE coop_test_support)
+  else()
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/verification/support/random_system.cpp)
+    target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/verification/support)
+  endif()
+endfunction()
+
 add_executable(coop_bench ${coop_bench_sources})
-if(TARGET coop_test_support)
-  list(APPEND coop_bench_libs coop_test_support)
-else()  # tests not configured: build the random-system helpers into the benchmark itself
-  target_sources(coop_bench PRIVATE ${PROJECT_SOURCE_DIR}/verification/support/random_system.cpp)
-  target_include_directories(coop_bench PRIVATE ${PROJECT_SOURCE_DIR}/verification/support)
-endif()
+coop_use_random_systems(coop_bench)
 target_link_libraries(coop_bench PRIVATE ${coop_bench_libs})
 
 set(coop_bench_build_type "${CMAKE_BUILD_TYPE}")
@@ -36,3 +42,14 @@ if(coop_bench_build_type STREQUAL "Debug")
 endif()
 # A predictable place: <build>/coop_bench.
 set_target_properties(coop_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The speed guard (benchmarks/ratio_guard.cpp): the fast model at least 2.5x its textbook
+# transcription, timed interleaved in one process. A CTest, run serially (a parallel test on the
+# same core would only add noise).
+add_executable(ratio_guard ratio_guard.cpp)
+target_link_libraries(ratio_guard PRIVATE coop_model)
+coop_use_random_systems(ratio_guard)
+if(COOP_BUILD_TESTS)
+  add_test(NAME ratio_guard COMMAND ratio_guard)
+  set_tests_properties(ratio_guard PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()

@@ -10,37 +10,35 @@
 // acceleration does not need: the arms' motions (Eq. 8-10), F_i (Eq. 7) and the grasp
 // wrenches (Eq. 38).
 //
-//   build/coop_bench --benchmark_filter=BM_Forward
+// BM_Textbook* time the textbook transcription (coop/model/textbook.hpp) alone;
+// BM_SpeedRatio times fast and textbook interleaved in one run and reports both times and
+// their ratio (benchmarks/speed_ratio.hpp; the CTest ratio_guard asserts the same ratio).
+//
+//   build/coop_bench --benchmark_filter='BM_Forward|BM_Textbook|BM_SpeedRatio'
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
 #include "coop/model/cooperative.hpp"
-#include "random_system.hpp"
+#include "coop/model/textbook.hpp"
+#include "speed_ratio.hpp"
 
 namespace {
 
 using namespace coop;
-using namespace coop::verification;
 
-constexpr int kStates = 16;  // evaluations cycle through these states (power of two)
+using bench::kStates;
 
 template <const Vec6& (*evaluate)(const CooperativeModel&, CooperativeData&, const ObjectState&,
                                   const CooperativeInput&)>
 void evaluationBenchmark(benchmark::State& st, bool anisotropic) {
   const int n = static_cast<int>(st.range(0));
-  Rng rng(1000 + n);
-  const CooperativeModel model = randomModel(rng, n, anisotropic);
+  const bench::EvaluationCases cases = bench::makeEvaluationCases(n, anisotropic);
+  const CooperativeModel& model = cases.model;
   CooperativeData data(model);
-  std::vector<ObjectState> states;
-  std::vector<CooperativeInput> inputs;
-  for (int k = 0; k < kStates; ++k) {
-    states.push_back(randomState(rng));
-    inputs.push_back(randomInput(rng, states.back(), n));
-  }
   int k = 0;
   for (auto _ : st) {
-    const Vec6& acceleration = evaluate(model, data, states[k], inputs[k]);
+    const Vec6& acceleration = evaluate(model, data, cases.states[k], cases.inputs[k]);
     benchmark::DoNotOptimize(acceleration.data());
     benchmark::ClobberMemory();
     k = (k + 1) & (kStates - 1);
@@ -68,6 +66,58 @@ void BM_ForwardDynamicsIsotropic(benchmark::State& st) {
   evaluationBenchmark<forwardDynamics>(st, false);
 }
 
+template <class Evaluate>
+void textbookBenchmark(benchmark::State& st, bool anisotropic, const Evaluate& evaluate) {
+  const int n = static_cast<int>(st.range(0));
+  const bench::EvaluationCases cases = bench::makeEvaluationCases(n, anisotropic);
+  int k = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(evaluate(cases.model, cases.states[k], cases.inputs[k]));
+    benchmark::ClobberMemory();
+    k = (k + 1) & (kStates - 1);
+  }
+  st.SetComplexityN(n);
+  st.counters["arms"] = n;
+}
+
+void BM_TextbookForwardAcceleration(benchmark::State& st) {
+  textbookBenchmark(st, true, textbook::forwardAcceleration);
+}
+void BM_TextbookForwardAccelerationIsotropic(benchmark::State& st) {
+  textbookBenchmark(st, false, textbook::forwardAcceleration);
+}
+void BM_TextbookForwardDynamics(benchmark::State& st) {
+  textbookBenchmark(st, true, textbook::forwardDynamics);
+}
+
+/// Fast and textbook interleaved (speed_ratio.hpp): one iteration of 201 rounds of 64
+/// evaluations each; counters fast_ns and textbook_ns (medians per evaluation) and ratio
+/// (median of the rounds' textbook / fast).
+void speedRatioBenchmark(benchmark::State& st, bench::Evaluation evaluation, bool anisotropic) {
+  const int n = static_cast<int>(st.range(0));
+  bench::SpeedRatio r;
+  for (auto _ : st) r = bench::measureSpeedRatio(evaluation, n, anisotropic, 201, 64);
+  st.counters["arms"] = n;
+  st.counters["fast_ns"] = r.fast_ns;
+  st.counters["textbook_ns"] = r.textbook_ns;
+  st.counters["ratio"] = r.ratio;
+}
+void BM_SpeedRatioForwardAcceleration(benchmark::State& st) {
+  speedRatioBenchmark(st, bench::Evaluation::kForwardAcceleration, true);
+}
+void BM_SpeedRatioForwardAccelerationIsotropic(benchmark::State& st) {
+  speedRatioBenchmark(st, bench::Evaluation::kForwardAcceleration, false);
+}
+void BM_SpeedRatioMatrixFree(benchmark::State& st) {
+  speedRatioBenchmark(st, bench::Evaluation::kMatrixFree, true);
+}
+void BM_SpeedRatioMatrixFreeIsotropic(benchmark::State& st) {
+  speedRatioBenchmark(st, bench::Evaluation::kMatrixFree, false);
+}
+void BM_SpeedRatioForwardDynamics(benchmark::State& st) {
+  speedRatioBenchmark(st, bench::Evaluation::kForwardDynamics, true);
+}
+
 void allArmCounts(benchmark::internal::Benchmark* b) {
   b->ArgName("N");
   for (int n : {1, 2, 3, 4, 8, 16, 64}) b->Arg(n);
@@ -85,5 +135,19 @@ BENCHMARK(BM_ForwardAccelerationMatrixFree)->Apply(someArmCounts);
 BENCHMARK(BM_ForwardAccelerationMatrixFreeIsotropic)->Apply(someArmCounts);
 BENCHMARK(BM_ForwardDynamics)->Apply(someArmCounts);
 BENCHMARK(BM_ForwardDynamicsIsotropic)->Apply(someArmCounts);
+BENCHMARK(BM_TextbookForwardAcceleration)->Apply(someArmCounts);
+BENCHMARK(BM_TextbookForwardAccelerationIsotropic)->Apply(someArmCounts);
+BENCHMARK(BM_TextbookForwardDynamics)->Apply(someArmCounts);
+
+void ratioArmCounts(benchmark::internal::Benchmark* b) {
+  b->ArgName("N");
+  for (int n : {1, 3, 8}) b->Arg(n);
+  b->Iterations(1)->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_SpeedRatioForwardAcceleration)->Apply(ratioArmCounts);
+BENCHMARK(BM_SpeedRatioForwardAccelerationIsotropic)->Apply(ratioArmCounts);
+BENCHMARK(BM_SpeedRatioMatrixFree)->Apply(ratioArmCounts);
+BENCHMARK(BM_SpeedRatioMatrixFreeIsotropic)->Apply(ratioArmCounts);
+BENCHMARK(BM_SpeedRatioForwardDynamics)->Apply(ratioArmCounts);
 
 }  // namespace

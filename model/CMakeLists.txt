@@ -1,6 +1,7 @@
-# coop_model: the reduced cooperative model (Eq. 13-21), grasp matrix (11-12) and Appendix B.
+# coop_model: the reduced cooperative model (Eq. 13-21), its textbook transcription (textbook.hpp),
+# grasp matrix (11-12) and Appendix B.
 # Depends on Eigen only.
-add_library(coop_model STATIC src/spatial.cpp src/grasp.cpp src/cooperative.cpp)
+add_library(coop_model STATIC src/spatial.cpp src/grasp.cpp src/cooperative.cpp src/textbook.cpp)
 target_include_directories(coop_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(coop_model PUBLIC Eigen3::Eigen)
 target_compile_features(coop_model PUBLIC cxx_std_17)
