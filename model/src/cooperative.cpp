@@ -457,48 +457,59 @@ void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data
   data.K.block<3, 3>(3, 3) = c.rot_stiffness_sum;
 }
 
-// Eq. 18-21, h_g and J_e^T h_e (Eq. 5-6).
-void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
-                          const ObjectState& state, const CooperativeInput& input) {
+namespace {
+
+/// Eq. 18-21 arm by arm, the one implementation behind computeInputWrenches (the terms apart)
+/// and forwardAccelerationMatrixFree (the terms summed). For each arm it forms the forces at
+/// grasp point i: f_xd, the force of Eq. 18 (m_i xdd_i^d + d_i xd_i^d, with xd_i^d, xdd_i^d by
+/// Eq. 9-10 on the desired object), and f_r, the force of Eq. 19 (k_i (p_oi - p_oi^d); the
+/// orientation part of x_oi - x_oi^d is zero, see computeArmMotions), and calls
+/// visit(p_oi, f_xd, f_r, h_i^d, h~_i). A force f at the grasp point is the wrench
+/// [f; p_oi x f] about the COM: each term's [I, 0; S_pi, I] of Eq. 18-21. Returns the torque of
+/// Eq. 18 that is not such a shift, summed over all arms at once:
+/// sum J_i^W alpha^d + delta_i w^d = R_WO (sum J_i^O) R_WO^T alpha^d + (sum delta_i) w^d.
+template <class Visit>
+Vec3 visitInputForces(const CooperativeModel& model, const CooperativeData& data,
+                      const CooperativeInput& input, Visit&& visit) {
   const ModelConstants& c = data.constants;
-  Vec3 f_xd = Vec3::Zero(), t_xd = Vec3::Zero(), f_r = Vec3::Zero(), t_r = Vec3::Zero();
-  Vec3 f_od = Vec3::Zero(), t_od = Vec3::Zero();
-  Vec3 f_xt = input.object_disturbance.head<3>(), t_xt = input.object_disturbance.tail<3>();
   const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
   const Vec3 a_d = input.desired.acceleration.head<3>();
   const Vec3 alpha_d = input.desired.acceleration.tail<3>();
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     const ArmConstants& ac = c.arms[i];
-    const ArmData& a = data.arms[i];
-    const Vec3& p = a.p_oi;
-    const Vec3& p_d = a.p_oi_desired;
-    // Eq. 18: sum_i [m, 0; S m, J] xdd_i^d + [d, 0; S d, delta] xd_i^d, i.e. the wrench
-    // M_i xdd_i^d + D_i xd_i^d shifted from the grasp point to the COM, with xd_i^d, xdd_i^d
-    // of Eq. 9-10 on the desired object. Its torque part sum J_i alpha^d + delta_i w^d is
-    // added below, for all arms at once.
+    const Vec3& p = data.arms[i].p_oi;
+    const Vec3& p_d = data.arms[i].p_oi_desired;
     const Vec3 u_d = w_d.cross(p_d);
-    const Vec3 f_m =
+    const Vec3 f_xd =
         armInertiaDampingForce(arm, ac, a_d + alpha_d.cross(p_d) + w_d.cross(u_d), v_d + u_d);
-    f_xd += f_m;
-    t_xd += p.cross(f_m);
-    // Eq. 19: sum_i [k, 0; S k, kappa] (x_oi - x_oi^d) with x_oi - x_oi^d = p_oi - p_oi^d. The
-    // orientation part e(q_i, q_i^d) - e(q_o, q_o^d) is zero (see computeArmMotions).
-    const Vec3 f_k = apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, p - p_d);
-    f_r += f_k;
-    t_r += p.cross(f_k);
-    // Eq. 20 and 21
-    const Vec6& h_d = input.arm_wrenches[i];
-    const Vec6& h_t = input.arm_disturbances[i];
-    f_od += h_d.head<3>();
-    t_od += h_d.tail<3>() + p.cross(h_d.head<3>());
-    f_xt += h_t.head<3>();
-    t_xt += h_t.tail<3>() + p.cross(h_t.head<3>());
+    const Vec3 f_r = apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, p - p_d);
+    visit(p, f_xd, f_r, input.arm_wrenches[i], input.arm_disturbances[i]);
   }
-  // sum J_i^W alpha^d = R_WO (sum J_i^O) R_WO^T alpha^d
-  const Vec3 alpha_d_O = data.R_WO.transpose() * alpha_d;
-  data.arm_inertia_torque.noalias() = data.R_WO * (c.arm_inertia_sum_O * alpha_d_O);
-  t_xd += data.arm_inertia_torque + c.rot_damping_sum * w_d;
+  return data.R_WO * (c.arm_inertia_sum_O * (data.R_WO.transpose() * alpha_d)) +
+         c.rot_damping_sum * w_d;
+}
+
+}  // namespace
+
+// Eq. 18-21 (visitInputForces), h_g and J_e^T h_e (Eq. 5-6).
+void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
+                          const ObjectState& state, const CooperativeInput& input) {
+  Vec3 f_xd = Vec3::Zero(), t_xd = Vec3::Zero(), f_r = Vec3::Zero(), t_r = Vec3::Zero();
+  Vec3 f_od = Vec3::Zero(), t_od = Vec3::Zero();
+  Vec3 f_xt = input.object_disturbance.head<3>(), t_xt = input.object_disturbance.tail<3>();
+  t_xd += visitInputForces(
+      model, data, input,
+      [&](const Vec3& p, const Vec3& f_xd_i, const Vec3& f_r_i, const Vec6& h_d, const Vec6& h_t) {
+        f_xd += f_xd_i;
+        t_xd += p.cross(f_xd_i);
+        f_r += f_r_i;
+        t_r += p.cross(f_r_i);
+        f_od += h_d.head<3>();
+        t_od += h_d.tail<3>() + p.cross(h_d.head<3>());
+        f_xt += h_t.head<3>();
+        t_xt += h_t.tail<3>() + p.cross(h_t.head<3>());
+      });
   data.h_xd << f_xd, t_xd;
   data.h_r << f_r, t_r;
   data.h_od << f_od, t_od;
@@ -541,38 +552,21 @@ Vec6 equation13Rhs(const CooperativeData& data, const Vec3& f, const Vec3& t) {
 }
 
 /// The inputs of Eq. 13's right side summed, h_x^d - h_r + h_o^d + h~_x - h_g - J_e^T h_e, in
-/// force and torque halves: the terms of computeInputWrenches, but with one cross product per
-/// arm (p_oi x the arm's summed force) instead of one per term. What the matrix-free
-/// evaluation needs; computeInputWrenches keeps the terms apart.
+/// force and torque halves: computeInputWrenches' terms (visitInputForces), but with one cross
+/// product per arm (p_oi x the arm's summed force) instead of one per term.
 void inputWrenchSum(const CooperativeModel& model, const CooperativeData& data,
                     const CooperativeInput& input, Vec3& force, Vec3& torque) {
-  const ModelConstants& c = data.constants;
-  const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
-  const Vec3 a_d = input.desired.acceleration.head<3>();
-  const Vec3 alpha_d = input.desired.acceleration.tail<3>();
   Vec3 f = input.object_disturbance.head<3>() - input.tool_wrench.head<3>() +
            model.object.mass * model.gravity;  // h~_o - J_e^T h_e - h_g (force)
   Vec3 t = input.object_disturbance.tail<3>() - input.tool_wrench.tail<3>() -
            data.p_ot.cross(input.tool_wrench.head<3>());
-  for (int i = 0; i < model.numArms(); ++i) {
-    const ArmParameters& arm = model.arms[i];
-    const ArmConstants& ac = c.arms[i];
-    const Vec3& p = data.arms[i].p_oi;
-    const Vec3& p_d = data.arms[i].p_oi_desired;
-    const Vec6& h_d = input.arm_wrenches[i];
-    const Vec6& h_t = input.arm_disturbances[i];
-    const Vec3 u_d = w_d.cross(p_d);
-    // Eq. 18 - Eq. 19 + Eq. 20 + Eq. 21: the forces at grasp point i
-    const Vec3 f_i =
-        armInertiaDampingForce(arm, ac, a_d + alpha_d.cross(p_d) + w_d.cross(u_d), v_d + u_d) -
-        apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, p - p_d) + h_d.head<3>() +
-        h_t.head<3>();
-    f += f_i;
-    t += p.cross(f_i) + h_d.tail<3>() + h_t.tail<3>();
-  }
-  // Eq. 18's torque part over all arms: sum J_i^W alpha^d + delta_i w^d
-  t += data.R_WO * (c.arm_inertia_sum_O * (data.R_WO.transpose() * alpha_d)) +
-       c.rot_damping_sum * w_d;
+  t += visitInputForces(
+      model, data, input,
+      [&](const Vec3& p, const Vec3& f_xd, const Vec3& f_r, const Vec6& h_d, const Vec6& h_t) {
+        const Vec3 f_i = f_xd - f_r + h_d.head<3>() + h_t.head<3>();
+        f += f_i;
+        t += p.cross(f_i) + h_d.tail<3>() + h_t.tail<3>();
+      });
   force = f;
   torque = t;
 }

@@ -182,14 +182,13 @@ struct CooperativeData {
   explicit CooperativeData(const CooperativeModel& model);
 
   std::vector<ArmData> arms;
-  ModelConstants constants;                ///< derived from the model once, by the constructor
-  Mat3 R_WO = Mat3::Identity();            ///< object orientation
-  Mat3 R_WOd = Mat3::Identity();           ///< desired object orientation
-  Mat3 J_o_W = Mat3::Identity();           ///< J_o in world components (computeArmMotions)
-  Vec3 p_ot = Vec3::Zero();                ///< tool point relative to the COM, world
-  Vec6 pose_error = Vec6::Zero();          ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
-  Vec3 mass_moment = Vec3::Zero();         ///< sum m_i p_oi (world)
-  Vec3 arm_inertia_torque = Vec3::Zero();  ///< sum J_i^W alpha_o^d (part of Eq. 18)
+  ModelConstants constants;         ///< derived from the model once, by the constructor
+  Mat3 R_WO = Mat3::Identity();     ///< object orientation
+  Mat3 R_WOd = Mat3::Identity();    ///< desired object orientation
+  Mat3 J_o_W = Mat3::Identity();    ///< J_o in world components (computeArmMotions)
+  Vec3 p_ot = Vec3::Zero();         ///< tool point relative to the COM, world
+  Vec6 pose_error = Vec6::Zero();   ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
+  Vec3 mass_moment = Vec3::Zero();  ///< sum m_i p_oi (world)
 
   Mat6 H = Mat6::Zero();                   ///< Eq. 14 (with J in world components)
   Mat6 C = Mat6::Zero();                   ///< Christoffel-consistent C incl. gyroscopic terms
