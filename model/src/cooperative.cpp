@@ -77,7 +77,10 @@ CooperativeModel makeCooperativeModel(ObjectParameters object, std::vector<ArmPa
 // ---------------------------------------------------------------------------------------
 // Algorithms
 //
-// The per-evaluation work is arranged for speed (benchmarks/bench_model.cpp):
+// Each algorithm computes what a function of coop::textbook (coop/model/textbook.hpp) computes
+// by its direct transcription, and verification/test_model_textbook.cpp holds them equal; the
+// comments name that function and derive only the structural tricks. Speed (benchmarks/
+// bench_model.cpp, the ratio_guard CTest) comes from:
 //  - What depends on the parameters only is computed once, in CooperativeData's constructor
 //    (data.constants): J_i in object components (so J_i^W = R_WO J_i^O R_WO^T, no per-arm
 //    rotation matrix), the mass moments of the grasp points in {O} (rotated, not re-summed,
@@ -89,6 +92,10 @@ CooperativeModel makeCooperativeModel(ObjectParameters object, std::vector<ArmPa
 //    Christoffel-consistent C22 is the rotational term of H22 (computeCoriolisMatrix).
 //  - Eq. 13 is solved without a factorization per evaluation: H = T H^O T^T with a constant
 //    H^O (InertiaInverse), inverted once.
+//  - forwardAccelerationMatrixFree forms the products C xd, D xd, K (x_o - x_o^d) as wrenches
+//    without the matrices.
+// The measured micro-optimizations (Mat3Accumulator, halves, locals) are explained in
+// docs/performance.md.
 
 namespace {
 
@@ -117,9 +124,8 @@ Mat3 rotationalCoriolis(const Mat3& J, const Vec3& w) {
   return 0.5 * (SwJ + SwJ.transpose() - skew(J * w));  // J S(w) = -(S(w) J)^T, J symmetric
 }
 
-/// A 3 x 3 sum kept in scalars (registers). Accumulating an Eigen Mat3 across loop iterations
-/// kept it on the stack, written by scalar stores and read back by wider vector loads: each
-/// such read stalls until the stores have left the store buffer (store forwarding fails).
+/// A 3 x 3 sum kept in scalars (registers), not in an Eigen Mat3 on the stack (a measured
+/// micro-optimization: docs/performance.md).
 struct Mat3Accumulator {
   double m[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   void set(const Mat3& a) {
@@ -254,13 +260,12 @@ void InertiaInverse::solve(const Vec6& b, Vec6& x) const {
   applyRotatedOperator(R_WO, H_O_inverse, b, x);
 }
 
-// Eq. 8 (grasp points of the actual and the desired object), the pose error and the sums over
-// the arms that Eq. 14-18 need.
+// Eq. 8 (grasp points of the actual and the desired object: textbook::graspPoint), the pose
+// error and the sums over the arms that Eq. 14-18 need.
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
-  // Used from locals: read back right after toRotationMatrix's scalar stores, data.R_WO's
-  // columns stall (see Mat3Accumulator).
+  // R and R_d used from locals, not read back from data (docs/performance.md)
   const Mat3 R = state.pose.q.toRotationMatrix();
   const Mat3 R_d = input.desired.pose.q.toRotationMatrix();
   data.R_WO = R;
@@ -288,7 +293,8 @@ inline Vec3 armInertiaDampingForce(const ArmParameters& arm, const ArmConstants&
 
 }  // namespace
 
-// Eq. 8-10 for each EE, actual and desired, and F_i of Eq. 7.
+// Eq. 8-10 for each EE, actual and desired (textbook::armMotion, textbook::desiredArmMotion),
+// and F_i of Eq. 7 (textbook::impedanceForce).
 void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
                        const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
@@ -357,9 +363,9 @@ void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
   }
 }
 
-// Eq. 14: H21 = sum m_i S_pi, H22 = J_o + sum_i (m_i S_pi S_pi^T + J_i). Every term rotates
-// with the object (S_pi S_pi^T = R_WO S(^O p_oi) S(^O p_oi)^T R_WO^T, J^W = R_WO J^O R_WO^T), so
-// H22 = R_WO H22^O R_WO^T with the constant H22^O.
+// Eq. 14 (textbook::inertiaMatrix): H21 = sum m_i S_pi, H22 = J_o + sum_i (m_i S_pi S_pi^T + J_i).
+// Every term rotates with the object (S_pi S_pi^T = R_WO S(^O p_oi) S(^O p_oi)^T R_WO^T, J^W = R_WO
+// J^O R_WO^T), so H22 = R_WO H22^O R_WO^T with the constant H22^O.
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
   const Mat3 H21 = skew(data.mass_moment);
@@ -372,7 +378,8 @@ void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data) 
   (void)model;
 }
 
-// Eq. 15, Christoffel-consistent, with the gyroscopic terms of every body:
+// Eq. 15, Christoffel-consistent, with the gyroscopic terms of every body
+// (textbook::coriolisMatrix):
 // C12 = sum m_i d/dt(S_pi)^T = -S(w x sum m_i p_oi),
 // C22 = sum S_pi m_i d/dt(S_pi)^T + rotC(J_o + sum J_i) = -S(w) P + rotC(J), P = sum m_i p_oi
 // p_oi^T, J = J_o + sum J_i. With H22 = J + tr(P) I - P and the identity
@@ -384,16 +391,13 @@ void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
   const Mat3 H22 = data.H.block<3, 3>(3, 3);
   data.C.block<6, 3>(0, 0).setZero();
   const Vec3 b = w.cross(data.mass_moment);
-  // -S(b), element by element (a skew temporary went through the stack; see Mat3Accumulator)
-  data.C(0, 3) = 0.0, data.C(0, 4) = b[2], data.C(0, 5) = -b[1];
-  data.C(1, 3) = -b[2], data.C(1, 4) = 0.0, data.C(1, 5) = b[0];
-  data.C(2, 3) = b[1], data.C(2, 4) = -b[0], data.C(2, 5) = 0.0;
+  data.C.block<3, 3>(0, 3) = -skew(b);
   data.C.block<3, 3>(3, 3) = rotationalCoriolis(H22, w);
   (void)model;
 }
 
-// Eq. 15 as printed: C12 = sum m_i S_w S_pi^T = S_w S(sum m_i p_oi)^T,
-// C22 = C_o22 + sum S_pi m_i S_w S_pi^T = S_w J_o + S(sum m_i (w . p_oi) p_oi).
+// Eq. 15 as printed (textbook::coriolisMatrixAsPrinted): C12 = sum m_i S_w S_pi^T = S_w S(sum m_i
+// p_oi)^T, C22 = C_o22 + sum S_pi m_i S_w S_pi^T = S_w J_o + S(sum m_i (w . p_oi) p_oi).
 void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
                                     const ObjectState& state) {
   const Vec3 w = state.twist.tail<3>();
@@ -407,10 +411,10 @@ void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeDa
   data.C_as_printed.block<3, 3>(3, 3) += skew(mass_second_moment * w);
 }
 
-// Eq. 16: D11 = sum d_i, D21 = sum S_pi d_i, D22 = sum (S_pi d_i S_pi^T + delta_i). For
-// d_i = d I: S d S^T = d (|p|^2 I - p p^T) and S d = S(d p), summed over those arms as the
-// rotated constants R_WO (sum d_i ^O p_oi) and R_WO (sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T))
-// R_WO^T.
+// Eq. 16 (textbook::dampingMatrix): D11 = sum d_i, D21 = sum S_pi d_i, D22 = sum (S_pi d_i S_pi^T +
+// delta_i). For d_i = d I: S d S^T = d (|p|^2 I - p p^T) and S d = S(d p), summed over those arms
+// as the rotated constants R_WO (sum d_i ^O p_oi) and R_WO (sum d_i (|^O p_oi|^2 I - ^O p_oi ^O
+// p_oi^T)) R_WO^T.
 void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
   // D21 and D22 accumulate in scalars (see Mat3Accumulator).
@@ -439,8 +443,8 @@ void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) 
   D22.store(data.D.block<3, 3>(3, 3));
 }
 
-// Eq. 17: K = [sum k_i, 0; sum S_pi k_i, sum kappa_i]; S_pi k_i = S(k_i p_oi) for k_i = k I,
-// summed over those arms as S(R_WO sum k_i ^O p_oi).
+// Eq. 17 (textbook::stiffnessMatrix): K = [sum k_i, 0; sum S_pi k_i, sum kappa_i]; S_pi k_i = S(k_i
+// p_oi) for k_i = k I, summed over those arms as S(R_WO sum k_i ^O p_oi).
 void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data) {
   const ModelConstants& c = data.constants;
   Mat3Accumulator K21;
@@ -492,7 +496,8 @@ Vec3 visitInputForces(const CooperativeModel& model, const CooperativeData& data
 
 }  // namespace
 
-// Eq. 18-21 (visitInputForces), h_g and J_e^T h_e (Eq. 5-6).
+// Eq. 18-21 (visitInputForces), h_g and J_e^T h_e (Eq. 5-6): textbook::desiredMotionWrench,
+// graspSpringWrench, desiredArmWrench, disturbanceWrench, gravityWrench, toolWrenchOnCom.
 void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   Vec3 f_xd = Vec3::Zero(), t_xd = Vec3::Zero(), f_r = Vec3::Zero(), t_r = Vec3::Zero();
@@ -524,22 +529,17 @@ namespace {
 
 void computeEquation13Terms(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input) {
-  // Coriolis reads H22 back from data.H: with D and K in between, H's stores have left the
-  // store buffer (scalar stores read back by wider loads stall until they have).
   computeArmKinematics(model, data, state, input);
   computeInertiaMatrix(model, data);
+  computeCoriolisMatrix(model, data, state);
   computeDampingMatrix(model, data);
   computeStiffnessMatrix(model, data);
-  computeCoriolisMatrix(model, data, state);
   computeInputWrenches(model, data, state, input);
 }
 
-// Eq. 13 solved for xdd_o = H^-1 (h_x^d - h_r + h_o^d - J_e^T h_e + h~_x - h_g - C xd - D xd
-// - K (x_o - x_o^d)).
 // The right side of Eq. 13, h_x^d - h_r + h_o^d - J_e^T h_e + h~_x - h_g - [f; t], with
-// [f; t] = C xd + D xd + K (x_o - x_o^d). In force and torque halves: the wrenches were just
-// written as halves, and a 6-wide read of them would load across those stores (a
-// store-forwarding stall; see Mat3Accumulator).
+// [f; t] = C xd + D xd + K (x_o - x_o^d), summed in force and torque halves
+// (docs/performance.md).
 Vec6 equation13Rhs(const CooperativeData& data, const Vec3& f, const Vec3& t) {
   const auto force = [](const Vec6& h) { return h.head<3>(); };
   const auto torque = [](const Vec6& h) { return h.tail<3>(); };
@@ -597,13 +597,14 @@ void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
   computeArmMotions(model, data, state, input);
 }
 
+// Eq. 13 (textbook::forwardAcceleration), solved with InertiaInverse.
 const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
                                 const ObjectState& state, const CooperativeInput& input) {
   computeEquation13Terms(model, data, state, input);
   return solveEquation13(data, state);
 }
 
-// Eq. 13 with C xd, D xd and K (x_o - x_o^d) as wrenches:
+// Eq. 13 (textbook::forwardAcceleration) with C xd, D xd and K (x_o - x_o^d) as wrenches:
 //  C xd = [C12 w; C22 w] = [w x (w x b); w x ((J - P) w)] = [w x (w x b); w x (H22 w)]
 //    (w x (tr(P) w) = 0), b = sum m_i p_oi, H22 = R_WO H22^O R_WO^T;
 //  D xd = sum_i A_i^T diag(d_i, delta_i) A_i xd = [sum d_i v_i; sum p_oi x d_i v_i + delta w],
@@ -653,7 +654,8 @@ const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, Coopera
   return data.acceleration;
 }
 
-// Eq. 38 with Eq. 10: h_i = F_i - M_i (A_i xdd_o + b_i) - [0; w x J_i w].
+// Eq. 38 with Eq. 10 (textbook::forwardDynamics' grasp wrenches): h_i = F_i - M_i (A_i xdd_o + b_i)
+// - [0; w x J_i w].
 void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const Vec6& acceleration) {
   const Vec3 a_o = acceleration.head<3>(), alpha = acceleration.tail<3>();
@@ -671,6 +673,7 @@ void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
   (void)state;
 }
 
+// Eq. 13 and 38 (textbook::forwardDynamics).
 const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input) {
   computeReducedModel(model, data, state, input);

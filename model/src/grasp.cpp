@@ -31,8 +31,8 @@ Vec6 applyGraspMatrix(const std::vector<Vec3>& p_oi, const VecX& h_stacked) {
 }
 
 namespace {
-// G_i^T y = [y_f + S_i^T y_t; y_t] = [y_f - p_oi x y_t; y_t], written into h_i as halves (a
-// 6-vector temporary written as halves and copied at once stalls; see coop::Mat3Accumulator).
+// G_i^T y = [y_f + S_i^T y_t; y_t] = [y_f - p_oi x y_t; y_t], written into h_i as halves
+// (docs/performance.md).
 template <class Segment>
 void setGraspBlockTransposeTimes(const Vec3& p_oi, const Vec3& y_f, const Vec3& y_t,
                                  Segment&& h_i) {

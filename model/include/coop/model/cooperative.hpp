@@ -18,6 +18,10 @@
 // J_o and J_i rotate with their bodies; D_i, K_i and their rotational twins are world-frame
 // matrices (3 x 3 SPD or PSD).
 //
+// coop/model/textbook.hpp transcribes the same equations directly, with dense matrices: the
+// specification this fast implementation is tested against (verification/test_model_textbook.cpp)
+// and the baseline of its speed guard (docs/performance.md).
+//
 // Where the print differs from the exact reduction (DESIGN §4), the exact form is computed
 // and the printed one is offered beside it, named `...AsPrinted`:
 //  - Eq. 14-15 leave out the gyroscopic terms of anisotropic J_i (w x J_i w); they are in
@@ -166,9 +170,8 @@ struct ModelConstants {
 /// object). Its inverse is computed once (CooperativeData's constructor); each evaluation sets
 /// R_WO, and solve(b) = T (H^O)^-1 T^T b.
 struct InertiaInverse {
-  /// Solves H x = b (6, world components) for the current R_WO. x is an output argument: a
-  /// Vec6 returned through memory and copied into place would be read back by wider loads than
-  /// its halves were stored with, which stalls (see coop::Mat3Accumulator).
+  /// Solves H x = b (6, world components) for the current R_WO. x is an output argument
+  /// (docs/performance.md).
   void solve(const Vec6& b, Vec6& x) const;
 
   Mat6 H_O_inverse = Mat6::Identity();  ///< (H^O)^-1, constant

@@ -182,9 +182,7 @@ inline Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
 
 /// T M T^T v with T = diag(R_AB, R_AB): a 6 x 6 operator given in {B} components (M_B)
 /// applied to a twist, wrench or acceleration v in {A} components (Eq. 48-49 on both sides),
-/// written to w_A (6, {A}). An output argument: a Vec6 returned through memory and copied into
-/// place is read back by wider loads than its halves were stored with, which stalls (see
-/// coop::Mat3Accumulator).
+/// written to w_A (6, {A}). An output argument (docs/performance.md).
 inline void applyRotatedOperator(const Mat3& R_AB, const Mat6& M_B, const Vec6& v_A, Vec6& w_A) {
   Vec6 v_B, w_B;
   v_B.head<3>().noalias() = R_AB.transpose() * v_A.head<3>();
