@@ -60,6 +60,8 @@ TEST_CASE("Closed-loop sections of the paper's scenario", "[control][scenario]")
   CHECK(s.acceptance.settling_time == 1.5);
   CHECK(s.simulation.reduced.stepper == ReducedStepper::ShuOsher32);
   CHECK(s.simulation.reduced.relative_tolerance == 1e-10);
+  CHECK(s.simulation.reference.integrator == ReferenceIntegrator::RungeKutta3);
+  CHECK_FALSE(s.simulation.reference.project_every_step);
   // The tool starts on the surface at (0, 2, 0) (DESIGN §7).
   const Pose tool = composePose(s.simulation.initial_state.pose, s.model.object.tool);
   CHECK((tool.p - Vec3(0, 2, 0)).norm() < 1e-12);
@@ -92,6 +94,15 @@ TEST_CASE("Bad closed-loop sections are refused naming the key", "[control][scen
   CHECK(refused(variant("  load_distribution: moore_penrose", "  load_distribution: equal"),
                 "controller.load_distribution"));
   CHECK(refused(variant("stepper: shu_osher32", "stepper: rk4"), "simulation.reduced.stepper"));
+  CHECK(refused(variant("integrator: runge_kutta_3", "integrator: cpodes"),
+                "simulation.reference.integrator"));
+  CHECK(refused(variant("  project_every_step: false}", "  project_every_step: sometimes}"),
+                "simulation.reference.project_every_step"));
+  // Without the keys: Runge-Kutta-Merson, projecting every step.
+  const ClosedLoopScenario merson = loadClosedLoopScenario(
+      variant(", integrator: runge_kutta_3,\n              project_every_step: false", ""));
+  CHECK(merson.simulation.reference.integrator == ReferenceIntegrator::RungeKuttaMerson);
+  CHECK(merson.simulation.reference.project_every_step);
   // Without the key: Dormand-Prince.
   CHECK(
       loadClosedLoopScenario(variant(", stepper: shu_osher32}", "}")).simulation.reduced.stepper ==

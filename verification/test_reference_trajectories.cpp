@@ -260,8 +260,20 @@ TEST_CASE("zero-order-held inputs at 1 kHz: the reference is exact at every call
           "[reference][trajectory][zoh]") {
   const CooperativeModel model = paperModel();
   const ObjectState x0 = paperStartState();
+  // Each integrator, projecting every step or only when the weld error needs it; the stages
+  // per step show that the chosen integrator runs.
+  struct Setting {
+    ReferenceIntegrator integrator;
+    bool project_every_step;
+    double realizations_per_step;
+  };
+  const Setting setting = GENERATE(Setting{ReferenceIntegrator::RungeKuttaMerson, true, 5.0},
+                                   Setting{ReferenceIntegrator::RungeKutta3, false, 3.0},
+                                   Setting{ReferenceIntegrator::RungeKuttaFeldberg, false, 6.0});
   ReferenceIntegratorOptions options;
   options.accuracy = 1e-10;
+  options.integrator = setting.integrator;
+  options.project_every_step = setting.project_every_step;
   HeldInputs ref_in, red_in;
   for (HeldInputs* h : {&ref_in, &red_in}) {
     h->model = &model;
@@ -276,7 +288,9 @@ TEST_CASE("zero-order-held inputs at 1 kHz: the reference is exact at every call
   reference.initialize(0.0, x0);
   reduced.initialize(0.0, x0);
   const double period = 1e-3;
-  const long steps = 2000;
+  // 2 s with Merson; 0.5 s with the others (Runge-Kutta 3 needs several steps per period for
+  // these brisk set-point moves).
+  const long steps = setting.integrator == ReferenceIntegrator::RungeKuttaMerson ? 2000 : 500;
   double max_dp = 0.0, max_angle = 0.0, max_cons = 0.0;
   const auto start = std::chrono::steady_clock::now();
   for (long k = 1; k <= steps; ++k) {
@@ -295,20 +309,31 @@ TEST_CASE("zero-order-held inputs at 1 kHz: the reference is exact at every call
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const ReferenceIntegratorStatistics st = reference.getStatistics();
-  std::cout << "[ZOH 1 kHz, paper N=3, 2 s] max |dp| " << max_dp << " m, max angle " << max_angle
-            << " rad, constraint " << max_cons << ", " << st.steps_taken << " steps, " << seconds
-            << " s wall (" << 1e6 * seconds / steps << " us per advanceTo)\n";
-  writeResult("reference_zoh_1khz.json",
-              {{"check", "zero-order-held inputs at 1 kHz, reference vs reduced, closed loop"},
-               {"duration_s", 2.0},
-               {"max_position_error_m", max_dp},
-               {"max_rotation_error_rad", max_angle},
-               {"max_constraint_error", max_cons},
-               {"reference_steps", st.steps_taken},
-               {"us_per_advance", 1e6 * seconds / steps}});
+  std::cout << "[ZOH 1 kHz, paper N=3, " << steps * period << " s, "
+            << integratorName(setting.integrator)
+            << (setting.project_every_step ? ", projecting every step" : "") << "] max |dp| "
+            << max_dp << " m, max angle " << max_angle << " rad, constraint " << max_cons << ", "
+            << st.steps_taken << " steps, " << seconds << " s wall (" << 1e6 * seconds / steps
+            << " us per advanceTo), " << st.realizations << " realizations, " << st.projections
+            << " projections\n";
+  if (setting.integrator == ReferenceIntegrator::RungeKuttaMerson)
+    writeResult("reference_zoh_1khz.json",
+                {{"check", "zero-order-held inputs at 1 kHz, reference vs reduced, closed loop"},
+                 {"duration_s", 2.0},
+                 {"max_position_error_m", max_dp},
+                 {"max_rotation_error_rad", max_angle},
+                 {"max_constraint_error", max_cons},
+                 {"reference_steps", st.steps_taken},
+                 {"us_per_advance", 1e6 * seconds / steps}});
   CHECK(max_dp <= 1e-7);
   CHECK(max_angle <= 1e-7);
   CHECK(max_cons <= options.constraint_tolerance);
+  // Realizations per step: the integrator's stages (a rejected step adds a few).
+  CHECK(static_cast<double>(st.realizations) / st.steps_taken <=
+        setting.realizations_per_step + 0.05);
+  CHECK(static_cast<double>(st.realizations) / st.steps_taken >=
+        setting.realizations_per_step - 0.05);
+  if (!setting.project_every_step) CHECK(st.projections < st.steps_taken / 10);
 }
 
 TEST_CASE("over 100 s the reference's constraint error stays below its tolerance",

@@ -22,11 +22,39 @@ void checkOptions(const ReferenceIntegratorOptions& o) {
         "reference integrator: maximum_step must be >= 0 (0 leaves it unlimited)");
 }
 
+std::unique_ptr<SimTK::Integrator> makeIntegrator(ReferenceIntegrator kind,
+                                                  const SimTK::MultibodySystem& system) {
+  switch (kind) {
+    case ReferenceIntegrator::RungeKutta3:
+      return std::make_unique<SimTK::RungeKutta3Integrator>(system);
+    case ReferenceIntegrator::RungeKuttaFeldberg:
+      return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
+    case ReferenceIntegrator::RungeKuttaMerson:
+      break;
+  }
+  return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
+}
+
 }  // namespace
+
+const char* integratorName(ReferenceIntegrator integrator) {
+  switch (integrator) {
+    case ReferenceIntegrator::RungeKutta3:
+      return "runge_kutta_3";
+    case ReferenceIntegrator::RungeKuttaFeldberg:
+      return "runge_kutta_feldberg";
+    case ReferenceIntegrator::RungeKuttaMerson:
+      break;
+  }
+  return "runge_kutta_merson";
+}
 
 struct ReferenceSimulator::Impl {
   Impl(const CooperativeModel& model, const ReferenceIntegratorOptions& o)
-      : plant(model), integrator(plant.system()), options(o) {
+      : plant(model),
+        integrator_owner(makeIntegrator(o.integrator, plant.system())),
+        integrator(*integrator_owner),
+        options(o) {
     integrator.setAccuracy(o.accuracy);
     integrator.setConstraintTolerance(o.constraint_tolerance);
     integrator.setProjectEveryStep(o.project_every_step);
@@ -44,7 +72,8 @@ struct ReferenceSimulator::Impl {
   }
 
   ClosedChainSystem plant;
-  SimTK::RungeKuttaMersonIntegrator integrator;
+  std::unique_ptr<SimTK::Integrator> integrator_owner;
+  SimTK::Integrator& integrator;
   ReferenceIntegratorOptions options;
   bool initialized = false;
 };
@@ -93,7 +122,7 @@ void ReferenceSimulator::initialize(double t0, const ObjectState& state) {
 void ReferenceSimulator::advanceTo(double t) {
   if (!impl_->initialized)
     throw std::logic_error("ReferenceSimulator: call initialize() before advanceTo()");
-  SimTK::RungeKuttaMersonIntegrator& integ = impl_->integrator;
+  SimTK::Integrator& integ = impl_->integrator;
   const double t_now = integ.getTime();
   if (!(t >= t_now)) {
     std::ostringstream msg;
@@ -165,7 +194,7 @@ double ReferenceSimulator::getTotalEnergy() const {
 }
 
 ReferenceIntegratorStatistics ReferenceSimulator::getStatistics() const {
-  const SimTK::RungeKuttaMersonIntegrator& integ = impl_->integrator;
+  const SimTK::Integrator& integ = impl_->integrator;
   ReferenceIntegratorStatistics st;
   st.steps_taken = integ.getNumStepsTaken();
   st.steps_attempted = integ.getNumStepsAttempted();

@@ -29,6 +29,8 @@ class ReferencePlant final : public Plant {
     ReferenceIntegratorOptions r;
     r.accuracy = o.accuracy;
     r.constraint_tolerance = o.constraint_tolerance;
+    r.integrator = o.integrator;
+    r.project_every_step = o.project_every_step;
     return r;
   }
   ReferenceSimulator simulator_;

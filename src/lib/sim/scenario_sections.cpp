@@ -133,9 +133,20 @@ void readSimulation(const YamlValue& v, SimulationParameters& p, AcceptanceParam
          {stepperName(ReducedStepper::ShuOsher32), ReducedStepper::ShuOsher32}});
   }
   const YamlValue reference = v.at("reference");
-  reference.refuseUnknownKeys({"accuracy", "constraint_tolerance"});
+  reference.refuseUnknownKeys(
+      {"accuracy", "constraint_tolerance", "integrator", "project_every_step"});
   p.reference.accuracy = io::readPositiveScalar(reference.at("accuracy"));
   p.reference.constraint_tolerance = io::readPositiveScalar(reference.at("constraint_tolerance"));
+  if (reference.has("integrator")) {
+    using RI = ReferenceIntegrator;
+    p.reference.integrator =
+        io::readEnum<RI>(reference.at("integrator"),
+                         {{integratorName(RI::RungeKuttaMerson), RI::RungeKuttaMerson},
+                          {integratorName(RI::RungeKutta3), RI::RungeKutta3},
+                          {integratorName(RI::RungeKuttaFeldberg), RI::RungeKuttaFeldberg}});
+  }
+  p.reference.project_every_step = io::readOptional(reference, "project_every_step",
+                                                    p.reference.project_every_step, io::readBool);
   a = readAcceptance(v.at("acceptance"));
 }
 

@@ -1,7 +1,7 @@
 // Time integration of the closed-chain reference (see reference_model.hpp for the system):
-// Simbody's error-controlled Runge-Kutta-Merson integrator with projection onto the weld
-// constraints after every step, driven by a coop::InputFunction that is evaluated at every
-// force evaluation.
+// one of Simbody's error-controlled explicit Runge-Kutta integrators (Merson by default) with
+// projection onto the weld constraints, driven by a coop::InputFunction that is evaluated at
+// every force evaluation.
 #pragma once
 
 #include <memory>
@@ -11,13 +11,28 @@
 
 namespace coop {
 
+/// Simbody's error-controlled explicit Runge-Kutta integrators (order of the solution (order of
+/// the error estimate), forward-dynamics evaluations per step; none reuses the last stage, so
+/// an advanceTo boundary costs no extra evaluation):
+///  - RungeKuttaMerson: Merson 4(5), 5 per step; long steps where the inputs are smooth;
+///  - RungeKutta3: 3(2), 3 per step; cheapest when an advanceTo interval (a control period)
+///    bounds the step anyway;
+///  - RungeKuttaFeldberg: Fehlberg 4(5), 6 per step.
+enum class ReferenceIntegrator { RungeKuttaMerson, RungeKutta3, RungeKuttaFeldberg };
+
+/// "runge_kutta_merson" / "runge_kutta_3" / "runge_kutta_feldberg".
+const char* integratorName(ReferenceIntegrator integrator);
+
 /// Integrator settings, set from outside.
 struct ReferenceIntegratorOptions {
+  ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;
   double accuracy = 1e-9;               ///< Simbody setAccuracy: relative local error per step
   double constraint_tolerance = 1e-10;  ///< Simbody setConstraintTolerance (projection target)
   double maximum_step = 0.0;            ///< largest internal step [s]; 0 leaves it unlimited
-  bool project_every_step = true;       ///< setProjectEveryStep
-  bool use_infinity_norm = true;        ///< max-abs norms for the error and constraint tests
+  /// setProjectEveryStep. When false, Simbody projects a step's end state only when its weld
+  /// error exceeds constraint_tolerance (the error stays within it either way).
+  bool project_every_step = true;
+  bool use_infinity_norm = true;  ///< max-abs norms for the error and constraint tests
 };
 
 /// Integrator counters since initialize().

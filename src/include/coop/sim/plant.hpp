@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "coop/model/cooperative.hpp"
+#include "coop/reference/reference_simulator.hpp"
 
 namespace coop::sim {
 
@@ -102,6 +103,8 @@ class ReducedPlant final : public Plant {
 struct ReferencePlantOptions {
   double accuracy = 1e-10;
   double constraint_tolerance = 1e-12;
+  ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;
+  bool project_every_step = true;  ///< false: project only when the weld error needs it
 };
 
 /// A plant of the given kind.
