@@ -11,13 +11,13 @@
 
 namespace coop {
 
-/// Simbody's error-controlled explicit Runge-Kutta integrators (order of the solution (order of
-/// the error estimate), forward-dynamics evaluations per step; none reuses the last stage, so
-/// an advanceTo boundary costs no extra evaluation):
-///  - RungeKuttaMerson: Merson 4(5), 5 per step; long steps where the inputs are smooth;
-///  - RungeKutta3: 3(2), 3 per step; cheapest when an advanceTo interval (a control period)
-///    bounds the step anyway;
-///  - RungeKuttaFeldberg: Fehlberg 4(5), 6 per step.
+/// Simbody's error-controlled explicit Runge-Kutta integrators (order, forward-dynamics
+/// evaluations per step; none reuses the last stage, so an advanceTo boundary costs no extra
+/// evaluation):
+///  - RungeKuttaMerson: 4th order, 5 per step; long steps where the inputs are smooth;
+///  - RungeKutta3: 3rd order (Butcher) with a 2nd-order error estimate, 3 per step; cheapest
+///    when an advanceTo interval (a control period) bounds the step anyway;
+///  - RungeKuttaFeldberg: 5th order, 6 per step.
 enum class ReferenceIntegrator { RungeKuttaMerson, RungeKutta3, RungeKuttaFeldberg };
 
 /// "runge_kutta_merson" / "runge_kutta_3" / "runge_kutta_feldberg".
