@@ -42,12 +42,12 @@ include(GNUInstallDirs)
 
 # Layers, bottom up, one folder and one target each (docs/design.md): model (Eigen only) <-
 # control (the controller; Eigen + model) and io (scenario files; yaml-cpp + model) <-
-# reference (Simbody) <- sim (plants, closed loop, outputs) <- verification <- app (the `coop`
-# command). Nothing lower includes or links anything higher: the CTest `layers` checks it.
+# reference (Simbody) <- sim (plants, closed loop, outputs) <- study (sweeps over scenarios) and
+# verification <- app (the `coop` command). Nothing lower includes or links anything higher: the CTest `layers` checks it.
 if(COOP_BUILD_TESTS)
   enable_testing()
 endif()
-foreach(layer model control io reference sim verification app)
+foreach(layer model control io reference sim study verification app)
   add_subdirectory(${layer})
 endforeach()
 
@@ -67,6 +67,7 @@ coop_check_layer_links(coop_control coop_model)
 coop_check_layer_links(coop_io coop_model)
 coop_check_layer_links(coop_reference coop_model)
 coop_check_layer_links(coop_sim coop_model coop_control coop_io coop_reference)
+coop_check_layer_links(coop_study coop_model coop_control coop_io coop_reference coop_sim)
 coop_check_layer_links(coop_verification coop_model coop_control coop_io coop_reference coop_sim
                        coop_test_support)
 if(COOP_BUILD_TESTS)

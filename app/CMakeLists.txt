@@ -4,7 +4,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 file(GLOB coop_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(coop ${coop_cli_sources})
-target_link_libraries(coop PRIVATE coop_verification coop_sim coop_io coop_reference
+target_link_libraries(coop PRIVATE coop_verification coop_study coop_sim coop_io coop_reference
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 # A predictable place: <build>/coop.
 set_target_properties(coop PROPERTIES OUTPUT_NAME coop RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

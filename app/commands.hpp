@@ -22,4 +22,8 @@ void registerSimulateCommand(CLI::App& app);
 /// reference trajectories of fixtures/golden.
 void registerGoldenCommand(CLI::App& app);
 
+/// `coop sweep plan SWEEP --out DIR | run DIR [--jobs N] [--shard I/N] | collect DIR |
+/// slurm DIR [--array-size K] [--partition P] [--time T]`: studies (docs/sweeps.md).
+void registerSweepCommand(CLI::App& app);
+
 }  // namespace coop::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   coop::cli::registerVerifyCommand(app);
   coop::cli::registerSimulateCommand(app);
   coop::cli::registerGoldenCommand(app);
+  coop::cli::registerSweepCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -15,6 +15,7 @@ set(coop_layers
     "io|model io|Simbody SimTK boost/ CLI/"
     "reference|model reference|yaml-cpp/ boost/ nlohmann/ CLI/"
     "sim|model control io reference sim|Simbody SimTK CLI/"
+    "study|model control io reference sim study|Simbody SimTK CLI/"
     "verification/lib|model control io reference sim verification|CLI/")
 
 set(violations "")
@@ -49,4 +50,4 @@ endforeach()
 if(violations)
   message(FATAL_ERROR "layering violated:${violations}")
 endif()
-message(STATUS "layers: every include respects model <- control, io <- reference <- sim <- verification <- app")
+message(STATUS "layers: every include respects model <- control, io <- reference <- sim <- study, verification <- app")

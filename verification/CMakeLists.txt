@@ -96,3 +96,8 @@ if(TARGET coop_verification)  # the `coop` target (app/) is defined after this f
   add_test(NAME golden_compare COMMAND coop golden --dir ${PROJECT_SOURCE_DIR}/fixtures/golden)
   set_tests_properties(golden_compare PROPERTIES TIMEOUT 300)
 endif()
+# The study layer's suite (sweep files, run directories, collect, Slurm scripts).
+if(TARGET coop_study)
+  coop_add_test_suite(study_tests test_study_ coop_study)
+  target_compile_definitions(study_tests PRIVATE COOP_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
+endif()

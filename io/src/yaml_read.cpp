@@ -1,14 +1,12 @@
 #include "coop/io/yaml_read.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "coop/io/sha256.hpp"
 #include "coop/model/cooperative.hpp"
 
 namespace coop::io {
@@ -122,19 +120,10 @@ void YamlValue::refuseUnknownKeys(const std::vector<std::string>& known) const {
 // ---------------------------------------------------------------------------------------
 // Files
 
-YamlValue loadYamlFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(path, "", "cannot read: is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
+YamlValue parseYamlDocument(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(
         path,
@@ -143,6 +132,14 @@ YamlValue loadYamlFile(const std::string& path) {
   }
   if (!root || root.IsNull()) throw InputError(path, "", "the file is empty");
   return YamlValue(root, path, "");
+}
+
+YamlValue loadYamlFile(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw InputError(path, "", "cannot read: is a directory, not a file");
+  }
+  return parseYamlDocument(readFileBytes(path), path);
 }
 
 std::string describeYamlNode(const YAML::Node& node) {

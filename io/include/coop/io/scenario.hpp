@@ -41,4 +41,8 @@ const std::vector<std::string>& scenarioSectionsReadElsewhere();
 /// Loads and validates a scenario file. Throws InputError naming file, key and reason.
 Scenario loadScenario(const std::string& path);
 
+/// The same from a parsed document (e.g. a scenario derived in memory); messages name
+/// root.file().
+Scenario readScenario(const YamlValue& root);
+
 }  // namespace coop::io

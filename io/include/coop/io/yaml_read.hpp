@@ -79,6 +79,8 @@ class YamlValue {
 /// Reads and parses a YAML file; the document must not be empty. Refuses an unreadable file
 /// (key empty) and a syntax error (key `line L, column C`).
 YamlValue loadYamlFile(const std::string& path);
+/// Parses `text` (the bytes of the file `path`, which names it in messages) like loadYamlFile.
+YamlValue parseYamlDocument(const std::string& text, const std::string& path);
 
 /// Short description of what a node is, for messages: "a map", "a list", "nothing", "'text'".
 std::string describeYamlNode(const YAML::Node& node);
