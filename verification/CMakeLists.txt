@@ -101,3 +101,13 @@ if(TARGET coop_study)
   coop_add_test_suite(study_tests test_study_ coop_study)
   target_compile_definitions(study_tests PRIVATE COOP_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/fixtures")
 endif()
+# `coop sweep` on the command line (bad input, GNU parallel shards) and on a real single-node
+# Slurm (started and stopped by the script; skipped unless root).
+if(TARGET coop_study)
+  add_test(NAME sweep_cli COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/sweep_cli_test.sh
+                                  $<TARGET_FILE:coop>)
+  add_test(NAME sweep_slurm COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm_test.sh
+                                    $<TARGET_FILE:coop>)
+  set_tests_properties(sweep_cli sweep_slurm PROPERTIES TIMEOUT 300)
+  set_tests_properties(sweep_slurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+endif()

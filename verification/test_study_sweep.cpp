@@ -173,7 +173,7 @@ TEST_CASE(
     "[study]") {
   ScratchDirectory dir;
   const std::string body =
-      "duration: 3\nset: {noise.enabled: true}\n"
+      "duration: 3\nset: {noise.enabled: true, noise.disturbance_power: 0.0}\n"
       "metrics: [rms.y_error_m, rms.force_error_x_N, acceptance.checks.path_z_step.value]\n"
       "success: [acceptance.checks.y_settling_time.pass]\n"
       "axes:\n  - {key: noise.seed, range: {from: 1, to: 3}}\n"
