@@ -168,8 +168,8 @@ TEST_CASE("Bad sweep files name the file and the key", "[study]") {
 }
 
 TEST_CASE(
-    "Run directories: threads, shards and restarts give the same bytes; a different sweep is "
-    "refused",
+    "Run directories: the same bytes with threads, shards or after a restart, and a different "
+    "sweep is refused",
     "[study]") {
   ScratchDirectory dir;
   const std::string body =
