@@ -1,5 +1,5 @@
 // `coop simulate SCENARIO [--plant reduced|reference] [--out DIR] [--seed N] [--noise on|off]
-//  [--duration T]`: the closed loop of Fig. 4 on one plant, writing trajectory.csv,
+//  [--duration T] [--strict]`: the closed loop of Fig. 4 on one plant, writing trajectory.csv,
 // summary.json and the paper's Fig. 7-14 as SVG to DIR (issue 4).
 #include <unistd.h>
 
@@ -26,10 +26,13 @@ struct SimulateOptions {
   long long seed = -1;  // < 0: the scenario's noise.seed
   std::string noise;    // empty: the scenario's noise.enabled
   double duration = -1.0;
+  bool strict = false;  // exit 1 when an acceptance check fails
 };
 
 void runSimulateCommand(const SimulateOptions& o) {
   sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(o.scenario_path);
+  for (const std::string& w : sim::sanityWarnings(scenario))
+    std::cerr << "coop simulate: warning: " << o.scenario_path << ": " << w << '\n';
   const sim::PlantKind kind =
       o.plant == "reference" ? sim::PlantKind::Reference : sim::PlantKind::Reduced;
   sim::RunOptions run;
@@ -83,6 +86,13 @@ void runSimulateCommand(const SimulateOptions& o) {
             << (result.noise ? "not applicable (noise on)"
                              : (acceptance["passed"].get<bool>() ? "passed" : "FAILED"))
             << "; files in " << o.out << '\n';
+  if (o.strict && !acceptance["passed"].get<bool>()) {
+    std::string failed;
+    for (const auto& c : acceptance["checks"])
+      if (!c["pass"].get<bool>())
+        failed += (failed.empty() ? "" : ", ") + c["name"].get<std::string>();
+    throw std::runtime_error("acceptance failed (--strict): " + failed);
+  }
 }
 
 }  // namespace
@@ -104,6 +114,8 @@ void registerSimulateCommand(CLI::App& app) {
   cmd->add_option("--duration", options->duration,
                   "simulated time [s] (default: the scenario's simulation.duration)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--strict", options->strict,
+                "exit 1 when an acceptance check fails (judged with noise on as well)");
   cmd->callback([options] { runSimulateCommand(*options); });
 }
 

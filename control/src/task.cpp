@@ -38,8 +38,9 @@ const char* phaseName(RasterPhase phase) {
 }
 
 RasterTaskSupervisor::RasterTaskSupervisor(const RasterTaskParameters& parameters,
-                                           const Pose& initial_tool_C)
-    : parameters_(parameters) {
+                                           const Pose& initial_tool_C,
+                                           const AxisSelection& force_axes)
+    : parameters_(parameters), force_axes_(force_axes) {
   reference_.pose.p = Vec3(initial_tool_C.p.x(), parameters.depth, initial_tool_C.p.z());
   reference_.pose.q = parameters.orientation;
   enter(RasterPhase::Plunge, initial_tool_C.p);
@@ -89,6 +90,86 @@ bool RasterTaskSupervisor::update(double t, const Vec3& p_Ct) {
   enter(next, p_Ct);
   ++leg_index_;
   return true;
+}
+
+void validate(const WaypointTaskParameters& p) {
+  if (p.segments.empty()) throw std::invalid_argument("task.segments: no segment (at least one)");
+  for (std::size_t k = 0; k < p.segments.size(); ++k) {
+    const WaypointSegment& s = p.segments[k];
+    const std::string key = "task.segments[" + std::to_string(k) + "]";
+    if (!std::isfinite(s.duration) || s.duration <= 0.0)
+      throw std::invalid_argument(key + ".duration: must be positive");
+    if (!s.position.allFinite()) throw std::invalid_argument(key + ".position: not finite");
+    if (!s.wrench.allFinite()) throw std::invalid_argument(key + ".wrench: not finite");
+    if (!s.orientation.coeffs().allFinite() || std::abs(s.orientation.norm() - 1.0) > 1e-9)
+      throw std::invalid_argument(key + ".orientation: not a unit quaternion");
+  }
+}
+
+std::array<double, 3> quinticTimeLaw(double tau) {
+  if (tau <= 0.0) return {0.0, 0.0, 0.0};
+  if (tau >= 1.0) return {1.0, 0.0, 0.0};
+  const double t2 = tau * tau, t3 = t2 * tau;
+  return {t3 * (10.0 - 15.0 * tau + 6.0 * t2), 30.0 * t2 * (1.0 - 2.0 * tau + t2),
+          60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2)};
+}
+
+WaypointTaskSupervisor::WaypointTaskSupervisor(const WaypointTaskParameters& parameters, double t0,
+                                               const Pose& initial_tool_C,
+                                               const AxisSelection& initial_force_axes)
+    : parameters_(parameters), force_axes_(initial_force_axes) {
+  validate(parameters_);
+  double t = t0;
+  Pose start = initial_tool_C;
+  for (WaypointSegment& s : parameters_.segments) {
+    start_times_.push_back(t);
+    start_poses_.push_back(start);
+    t += s.duration;
+    if (!s.sets_position) s.position = start.p;
+    if (!s.sets_orientation) s.orientation = start.q;
+    start.p = s.position;
+    start.q = s.orientation;
+  }
+  enter(0);
+  interpolate(t0);
+}
+
+void WaypointTaskSupervisor::enter(int segment) {
+  segment_ = segment;
+  const WaypointSegment& s = parameters_.segments[static_cast<std::size_t>(segment)];
+  if (s.sets_force_axes) force_axes_ = s.force_axes;
+  reference_.wrench = s.wrench;
+}
+
+// Position p0 + s (p1 - p0) and orientation exp(s theta u) q0 with the quintic time law; the
+// feed-forward their derivatives (theta u fixed over the segment, so w = theta u ds/dt).
+void WaypointTaskSupervisor::interpolate(double t) {
+  const std::size_t k = static_cast<std::size_t>(segment_);
+  const WaypointSegment& s = parameters_.segments[k];
+  const Pose& start = start_poses_[k];
+  const double T = s.duration;
+  const std::array<double, 3> law = quinticTimeLaw((t - start_times_[k]) / T);
+  const Vec3 dp = s.position - start.p;
+  Quat dq = s.orientation * start.q.conjugate();
+  if (dq.w() < 0.0) dq.coeffs() = -dq.coeffs();  // the short way round
+  const Eigen::AngleAxisd rotation(dq);
+  const Vec3 theta_u = rotation.angle() * rotation.axis();
+  reference_.pose.p = start.p + law[0] * dp;
+  reference_.pose.q =
+      (Quat(Eigen::AngleAxisd(law[0] * rotation.angle(), rotation.axis())) * start.q).normalized();
+  reference_.twist << (law[1] / T) * dp, (law[1] / T) * theta_u;
+  reference_.acceleration << (law[2] / (T * T)) * dp, (law[2] / (T * T)) * theta_u;
+}
+
+bool WaypointTaskSupervisor::update(double t, const Motion& /*tool_C*/) {
+  bool event = false;
+  while (static_cast<std::size_t>(segment_) + 1 < parameters_.segments.size() &&
+         t >= start_times_[static_cast<std::size_t>(segment_) + 1] - 1e-12) {
+    enter(segment_ + 1);
+    event = true;
+  }
+  interpolate(t);
+  return event;
 }
 
 }  // namespace coop::control

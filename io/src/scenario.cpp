@@ -60,6 +60,55 @@ std::vector<ArmParameters> readArms(const YamlValue& arms) {
   return parameters;
 }
 
+/// The controller's model: `base` (the plant's parameters) with the keys of `section` replaced.
+CooperativeModel readControllerModel(const YamlValue& section, const CooperativeModel& base) {
+  section.refuseUnknownKeys({"gravity", "object", "arms"});
+  const Vec3 gravity = readOptional(section, "gravity", base.gravity, readVector<3>);
+  ObjectParameters object = base.object;
+  if (const auto o = section.find("object")) {
+    o->refuseUnknownKeys({"mass", "inertia", "tool"});
+    object.mass = readOptional(*o, "mass", object.mass, readPositiveScalar);
+    object.inertia = readOptional(*o, "inertia", object.inertia, readPositiveDefiniteMatrix3);
+    if (const auto tool = o->find("tool")) {
+      tool->refuseUnknownKeys(kPoseKeys);
+      object.tool = readPose(*tool);
+    }
+  }
+  std::vector<ArmParameters> arms = base.arms;
+  if (const auto a = section.find("arms")) {
+    a->requireSequenceOfSize(arms.size(), "entries, one per arm of `arms` (each may be {})");
+    for (std::size_t i = 0; i < arms.size(); ++i) {
+      const YamlValue entry = a->at(i);
+      if (entry.isNull()) continue;
+      entry.refuseUnknownKeys({"grasp", "impedance"});
+      if (const auto grasp = entry.find("grasp")) {
+        grasp->refuseUnknownKeys(kPoseKeys);
+        arms[i].grasp = readPose(*grasp);
+      }
+      if (const auto impedance = entry.find("impedance")) {
+        ArmParameters& arm = arms[i];
+        impedance->refuseUnknownKeys(
+            {"mass", "inertia", "damping", "stiffness", "rot_damping", "rot_stiffness"});
+        arm.mass = readOptional(*impedance, "mass", arm.mass, readPositiveScalar);
+        arm.inertia = readOptional(*impedance, "inertia", arm.inertia, readPositiveDefiniteMatrix3);
+        arm.damping =
+            readOptional(*impedance, "damping", arm.damping, readPositiveSemiDefiniteMatrix3);
+        arm.stiffness =
+            readOptional(*impedance, "stiffness", arm.stiffness, readPositiveSemiDefiniteMatrix3);
+        arm.rot_damping = readOptional(*impedance, "rot_damping", arm.rot_damping,
+                                       readPositiveSemiDefiniteMatrix3);
+        arm.rot_stiffness = readOptional(*impedance, "rot_stiffness", arm.rot_stiffness,
+                                         readPositiveSemiDefiniteMatrix3);
+      }
+    }
+  }
+  try {
+    return makeCooperativeModel(std::move(object), std::move(arms), gravity);
+  } catch (const std::invalid_argument& e) {
+    section.fail(e.what());
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& scenarioSectionsReadElsewhere() {
@@ -70,7 +119,7 @@ const std::vector<std::string>& scenarioSectionsReadElsewhere() {
 
 Scenario loadScenario(const std::string& path) {
   const YamlValue root = loadYamlFile(path);
-  std::vector<std::string> known = {"gravity", "object", "arms"};
+  std::vector<std::string> known = {"gravity", "object", "arms", "controller_model"};
   known.insert(known.end(), scenarioSectionsReadElsewhere().begin(),
                scenarioSectionsReadElsewhere().end());
   root.refuseUnknownKeys(known);
@@ -89,7 +138,10 @@ Scenario loadScenario(const std::string& path) {
     // future model check from escaping as an internal error.
     throw InputError(path, "", e.what());
   }
-  return Scenario{path, root, std::move(model), std::move(names)};
+  std::optional<CooperativeModel> controller_model;
+  if (const auto section = root.find("controller_model"))
+    controller_model = readControllerModel(*section, model);
+  return Scenario{path, root, std::move(model), std::move(names), std::move(controller_model)};
 }
 
 }  // namespace coop::io

@@ -72,7 +72,44 @@ const std::vector<Column>& columns() {
                                         {"internal_meas", "N|N m"},
                                         {"constraint_err", "m|rad"},
                                         {"phase", "-"},
-                                        {"leg", "-"}};
+                                        {"leg", "-"},
+                                        {"tool_x_C", "m"},
+                                        {"tool_y_C", "m"},
+                                        {"tool_z_C", "m"},
+                                        {"tool_vx_C", "m/s"},
+                                        {"tool_vy_C", "m/s"},
+                                        {"tool_vz_C", "m/s"},
+                                        {"tool_wx_C", "rad/s"},
+                                        {"tool_wy_C", "rad/s"},
+                                        {"tool_wz_C", "rad/s"},
+                                        {"tool_fx_C", "N"},
+                                        {"tool_fy_C", "N"},
+                                        {"tool_fz_C", "N"},
+                                        {"tool_tx_C", "N m"},
+                                        {"tool_ty_C", "N m"},
+                                        {"tool_tz_C", "N m"},
+                                        {"meas_fx_C", "N"},
+                                        {"meas_fy_C", "N"},
+                                        {"meas_fz_C", "N"},
+                                        {"meas_tx_C", "N m"},
+                                        {"meas_ty_C", "N m"},
+                                        {"meas_tz_C", "N m"},
+                                        {"ref_fx_C", "N"},
+                                        {"ref_fy_C", "N"},
+                                        {"ref_fz_C", "N"},
+                                        {"ref_tx_C", "N m"},
+                                        {"ref_ty_C", "N m"},
+                                        {"ref_tz_C", "N m"},
+                                        {"ref_x_C", "m"},
+                                        {"ref_y_C", "m"},
+                                        {"ref_z_C", "m"},
+                                        {"ref_vx_C", "m/s"},
+                                        {"ref_vy_C", "m/s"},
+                                        {"ref_vz_C", "m/s"},
+                                        {"err_x_C", "m"},
+                                        {"err_y_C", "m"},
+                                        {"err_z_C", "m"},
+                                        {"force_axes", "bits"}};
   return c;
 }
 
@@ -108,7 +145,9 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
   text +=
       "# tool_f*/tool_t*: true h_e (the tool on the environment, world, about the tool point);"
       " ref_f*: h_t^d; meas_*: the F/T sensor; tool_e*: tool orientation error in {C};"
-      " internal_*: |(I - G^+ G) h| of the commanded h_i^d and of the plant's grasp wrenches\n";
+      " internal_*: |(I - G^+ G) h| of the commanded h_i^d and of the plant's grasp wrenches;"
+      " *_C: the same in the constraint frame {C} (tool pose, twist, wrenches, references,"
+      " errors); force_axes: the selection S as bits (x 1, y 2, z 4, rx 8, ry 16, rz 32)\n";
   if (!r.complete) text += "# INCOMPLETE: " + r.failure + "\n";
   text += "# units:";
   for (std::size_t i = 0; i < columns().size(); ++i)
@@ -142,6 +181,15 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
     add(s.constraint_error);
     add(s.phase);
     add(s.leg);
+    for (int j = 0; j < 3; ++j) add(s.tool_position_C[j]);
+    for (int j = 0; j < 6; ++j) add(s.tool_twist_C[j]);
+    for (int j = 0; j < 6; ++j) add(s.tool_wrench_C[j]);
+    for (int j = 0; j < 6; ++j) add(s.measured_wrench_C[j]);
+    for (int j = 0; j < 6; ++j) add(s.reference_wrench_C[j]);
+    for (int j = 0; j < 3; ++j) add(s.reference_position_C[j]);
+    for (int j = 0; j < 3; ++j) add(s.reference_velocity_C[j]);
+    for (int j = 0; j < 3; ++j) add(s.tool_position_C[j] - s.reference_position_C[j]);
+    add(s.force_axes);
     text += line;
     text += '\n';
   }
@@ -174,21 +222,21 @@ std::string plotCommands(int number, const std::string& csv, const ClosedLoopSce
   switch (number) {
     case 7: {
       const double zoom = std::max(5.0, 2.0 * s.acceptance.settling_time + 1.0);
-      p << "set xlabel 't [s]'\nset ylabel 'y [m]'\nset key bottom right\n"
+      p << "set xlabel 't [s]'\nset ylabel '^C y [m]'\nset key bottom right\n"
         << "set xrange [" << s.simulation.start_time << ":" << s.simulation.start_time + zoom
-        << "]\nplot " << data << " using 1:(" << col("tool_y")
-        << ") with lines lw 2 title 'tool y_t', '' using 1:(" << col("ref_y")
+        << "]\nplot " << data << " using 1:(" << col("tool_y_C")
+        << ") with lines lw 2 title 'tool ^C y_t', '' using 1:(" << col("ref_y_C")
         << ") with lines dt 2 lw 2 title 'target y_t^d'\n";
       break;
     }
     case 8:
       p << "set xlabel 't [s]'\nset ylabel 'y_t - y_t^d [m]'\nplot " << data << " using 1:("
-        << col("err_y") << ") with lines lw 1.5 title 'position error'\n";
+        << col("err_y_C") << ") with lines lw 1.5 title 'position error'\n";
       break;
     case 9:
     case 11: {
-      const char* f = number == 9 ? "tool_fx" : "tool_fz";
-      const char* r = number == 9 ? "ref_fx" : "ref_fz";
+      const char* f = number == 9 ? "tool_fx_C" : "tool_fz_C";
+      const char* r = number == 9 ? "ref_fx_C" : "ref_fz_C";
       const char* axis = number == 9 ? "X" : "Z";
       p << "set xlabel 't [s]'\nset ylabel 'force [N]'\nset key outside bottom center horizontal\n"
         << "plot " << data << " using 1:(" << col(f) << ") with lines lw 1.5 title 'h_e (" << axis
@@ -198,8 +246,8 @@ std::string plotCommands(int number, const std::string& csv, const ClosedLoopSce
     }
     case 10:
     case 12: {
-      const char* f = number == 10 ? "tool_fx" : "tool_fz";
-      const char* r = number == 10 ? "ref_fx" : "ref_fz";
+      const char* f = number == 10 ? "tool_fx_C" : "tool_fz_C";
+      const char* r = number == 10 ? "ref_fx_C" : "ref_fz_C";
       p << "set xlabel 't [s]'\nset ylabel 'h_e - h_t^d [N]'\nplot " << data << " using 1:("
         << col(f) << " - " << col(r) << ") with lines lw 1.5 title 'force error'\n";
       break;
@@ -207,12 +255,15 @@ std::string plotCommands(int number, const std::string& csv, const ClosedLoopSce
     case 13:
       p << "set xlabel 't [s]'\nset ylabel 'position [m]'\nset key outside bottom center "
            "horizontal\nplot "
-        << data << " using 1:(" << col("tool_x") << ") with lines lw 2 title 'x_t', '' using 1:("
-        << col("tool_z") << ") with lines lw 2 title 'z_t'\n";
+        << data << " using 1:(" << col("tool_x_C")
+        << ") with lines lw 2 title '^C x_t', '' using 1:(" << col("tool_z_C")
+        << ") with lines lw 2 title '^C z_t'\n";
       break;
     case 14:
-      p << "set xlabel 'x [m]'\nset ylabel 'z [m]'\nset size ratio -1\nplot " << data << " using ("
-        << col("tool_x") << "):(" << col("tool_z") << ") with lines lw 2 title 'tool path'\n";
+      p << "set xlabel '^C x [m]'\nset ylabel '^C z [m]'\nset size ratio -1\nplot " << data
+        << " using (" << col("tool_x_C") << "):(" << col("tool_z_C")
+        << ") with lines lw 2 title 'tool path', '' using (" << col("ref_x_C") << "):("
+        << col("ref_z_C") << ") with lines dt 2 lw 1 title 'reference (position axes)'\n";
       break;
   }
   return p.str();
@@ -269,6 +320,18 @@ std::vector<std::string> writeFigures(const std::string& directory, const std::s
   return files;
 }
 
+namespace {
+
+std::string axisNames(const control::AxisSelection& s) {
+  static const char* names[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  std::string text;
+  for (std::size_t j = 0; j < 6; ++j)
+    if (s[j]) text += std::string(text.empty() ? "" : ",") + names[j];
+  return text;
+}
+
+}  // namespace
+
 nlohmann::ordered_json summaryJson(const ClosedLoopScenario& s, const RunResult& r,
                                    const RunDescription& d, const std::vector<std::string>& files,
                                    const std::string& figure_error) {
@@ -286,11 +349,30 @@ nlohmann::ordered_json summaryJson(const ClosedLoopScenario& s, const RunResult&
   j["control_rate_hz"] = s.controller.rate;
   j["output_rate_hz"] = s.simulation.output_rate;
   j["control_steps"] = m.control_steps;
+  j["task"] = taskTypeName(s.task_type);
+  j["environment"] = contactTypeName(s.environment_type);
+  auto modelJson = [](const CooperativeModel& model) {
+    ordered_json arms = ordered_json::array();
+    for (const ArmParameters& a : model.arms)
+      arms.push_back({{"name", a.name},
+                      {"grasp_position_m", {a.grasp.p.x(), a.grasp.p.y(), a.grasp.p.z()}},
+                      {"mass_kg", a.mass}});
+    return ordered_json{
+        {"object_mass_kg", model.object.mass},
+        {"object_inertia_trace_kg_m2", model.object.inertia.trace()},
+        {"tool_position_m",
+         {model.object.tool.p.x(), model.object.tool.p.y(), model.object.tool.p.z()}},
+        {"arms", arms}};
+  };
+  j["plant_model"] = modelJson(s.model);
+  j["controller_model"] = modelJson(s.controllerModel());
+  j["controller_model_given"] = s.controller_model.has_value();
   const double y_target =
       (s.controller.constraint_frame.p + s.controller.constraint_frame.q * Vec3(0, s.task.depth, 0))
           .y();
   j["y_regulation"] = {
       {"target_y_m", y_target},
+      {"target_y_C_m", s.task.depth},
       {"depth_step_m", m.depth_step},
       {"band_fraction", s.acceptance.settling_band},
       {"settling_time_s",
@@ -312,7 +394,14 @@ nlohmann::ordered_json summaryJson(const ClosedLoopScenario& s, const RunResult&
          {"rms_error_fx_N", l.rms_error_x},
          {"rms_error_fz_N", l.rms_error_z},
          {"max_error_percent_of_F", 100.0 * std::max(l.max_error_x, l.max_error_z) / s.task.force},
-         {"mean_z_m", l.z_mean}});
+         {"mean_z_m", l.z_mean},
+         {"force_axes", axisNames(l.force_axes)},
+         {"ref_C",
+          {l.reference[0], l.reference[1], l.reference[2], l.reference[3], l.reference[4],
+           l.reference[5]}},
+         {"max_force_error_C", l.max_force_error},
+         {"max_position_error_C_m", l.max_position_error},
+         {"position_settling_time_s", l.position_settling_time}});
   j["force_tracking"] = {{"judged_from_s_after_switch", s.acceptance.force_window}, {"legs", legs}};
   ordered_json pass_z = ordered_json::array();
   for (const LegMetrics& l : m.legs)
@@ -326,6 +415,7 @@ nlohmann::ordered_json summaryJson(const ClosedLoopScenario& s, const RunResult&
   j["internal_wrench"] = {{"max_commanded", m.max_internal_commanded},
                           {"max_measured", m.max_internal_measured}};
   j["max_constraint_error"] = m.max_constraint_error;
+  j["max_path_error_C_m"] = m.max_path_error;
   ordered_json checks = ordered_json::array();
   bool all = true;
   for (const AcceptanceCheck& c : acceptanceChecks(s, r)) {

@@ -23,12 +23,17 @@ Vec6 readNonNegativeVec6(const YamlValue& v) {
   return x;
 }
 
+control::AxisSelection readAxisSelection(const YamlValue& axes) {
+  axes.requireSequenceOfSize(6, "booleans, one per axis [x, y, z, rx, ry, rz] of {C}");
+  control::AxisSelection s{};
+  for (std::size_t j = 0; j < 6; ++j) s[j] = io::readBool(axes.at(j));
+  return s;
+}
+
 control::HybridImpedanceParameters readHic(const YamlValue& v) {
   v.refuseUnknownKeys({"force_axes", "mass", "damping", "stiffness"});
   control::HybridImpedanceParameters p;
-  const YamlValue axes = v.at("force_axes");
-  axes.requireSequenceOfSize(6, "booleans, one per axis [x, y, z, rx, ry, rz] of {C}");
-  for (std::size_t j = 0; j < 6; ++j) p.force_axis[j] = io::readBool(axes.at(j));
+  p.force_axis = readAxisSelection(v.at("force_axes"));
   const YamlValue mass = v.at("mass");
   p.mass = io::readVector<6>(mass);
   for (int j = 0; j < 6; ++j)
@@ -61,20 +66,91 @@ control::ControllerParameters readController(const YamlValue& v, int num_arms) {
   return p;
 }
 
-control::PeelingEnvironmentParameters readEnvironment(const YamlValue& v) {
-  v.refuseUnknownKeys({"surface", "force_coefficient", "torque_coefficient", "normal_coefficient"});
-  control::PeelingEnvironmentParameters p;
+Pose readSurface(const YamlValue& v) {
   const YamlValue surface = v.at("surface");
   surface.refuseUnknownKeys({"position", "rpy_deg", "orientation"});
-  p.surface = io::readPose(surface);
+  return io::readPose(surface);
+}
+
+ContactType readContactType(const YamlValue& v) {
+  if (!v.has("type")) return ContactType::Peeling;
+  return io::readEnum<ContactType>(
+      v.at("type"), {{contactTypeName(ContactType::Peeling), ContactType::Peeling},
+                     {contactTypeName(ContactType::SpringDamper), ContactType::SpringDamper}});
+}
+
+control::PeelingEnvironmentParameters readEnvironment(const YamlValue& v) {
+  v.refuseUnknownKeys(
+      {"type", "surface", "force_coefficient", "torque_coefficient", "normal_coefficient"});
+  control::PeelingEnvironmentParameters p;
+  p.surface = readSurface(v);
   p.force_coefficient = io::readNonNegativeScalar(v.at("force_coefficient"));
   p.torque_coefficient = io::readNonNegativeScalar(v.at("torque_coefficient"));
   p.normal_coefficient = io::readOptional(v, "normal_coefficient", 0.0, io::readNonNegativeScalar);
   return p;
 }
 
+control::SpringDamperParameters readSpringDamper(const YamlValue& v) {
+  v.refuseUnknownKeys({"type", "surface", "stiffness", "damping", "friction", "viscous_friction",
+                       "friction_coefficient", "slip_velocity"});
+  control::SpringDamperParameters p;
+  p.stiffness = io::readNonNegativeScalar(v.at("stiffness"));
+  p.damping = io::readNonNegativeScalar(v.at("damping"));
+  p.friction = io::readOptional(v, "friction", control::FrictionLaw::None, [](const YamlValue& f) {
+    return io::readEnum<control::FrictionLaw>(f, {{"none", control::FrictionLaw::None},
+                                                  {"viscous", control::FrictionLaw::Viscous},
+                                                  {"coulomb", control::FrictionLaw::Coulomb}});
+  });
+  if (p.friction == control::FrictionLaw::Viscous)
+    p.viscous_friction = io::readNonNegativeScalar(v.at("viscous_friction"));
+  else if (v.has("viscous_friction"))
+    v.at("viscous_friction").fail("only with friction: viscous");
+  if (p.friction == control::FrictionLaw::Coulomb) {
+    p.friction_coefficient = io::readNonNegativeScalar(v.at("friction_coefficient"));
+    p.slip_velocity = io::readOptional(v, "slip_velocity", p.slip_velocity, io::readPositiveScalar);
+  } else {
+    for (const char* key : {"friction_coefficient", "slip_velocity"})
+      if (v.has(key)) v.at(key).fail("only with friction: coulomb");
+  }
+  return p;
+}
+
+TaskType readTaskType(const YamlValue& v) {
+  if (!v.has("type")) return TaskType::Raster;
+  return io::readEnum<TaskType>(v.at("type"),
+                                {{taskTypeName(TaskType::Raster), TaskType::Raster},
+                                 {taskTypeName(TaskType::Waypoints), TaskType::Waypoints}});
+}
+
+control::WaypointTaskParameters readWaypoints(const YamlValue& v) {
+  v.refuseUnknownKeys({"type", "segments"});
+  const YamlValue segments = v.at("segments");
+  segments.requireSequence();
+  if (segments.size() == 0) segments.fail("no segment: a waypoint task needs at least one");
+  control::WaypointTaskParameters p;
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const YamlValue e = segments.at(k);
+    e.refuseUnknownKeys({"duration", "position", "rpy_deg", "orientation", "wrench", "force_axes"});
+    control::WaypointSegment s;
+    s.duration = io::readPositiveScalar(e.at("duration"));
+    s.sets_position = e.has("position");
+    if (s.sets_position) s.position = io::readVector<3>(e.at("position"));
+    s.sets_orientation = e.has("rpy_deg") || e.has("orientation");
+    if (e.has("rpy_deg") && e.has("orientation"))
+      e.at("orientation").fail("give rpy_deg or orientation, not both");
+    if (e.has("rpy_deg")) s.orientation = io::readRpyDeg(e.at("rpy_deg"));
+    if (e.has("orientation")) s.orientation = io::readQuaternion(e.at("orientation"));
+    s.wrench = io::readOptional(e, "wrench", Vec6(Vec6::Zero()), io::readVector<6>);
+    s.sets_force_axes = e.has("force_axes");
+    if (s.sets_force_axes) s.force_axes = readAxisSelection(e.at("force_axes"));
+    p.segments.push_back(s);
+  }
+  return p;
+}
+
 control::RasterTaskParameters readTask(const YamlValue& v) {
-  v.refuseUnknownKeys({"plunge_duration", "depth", "rpy_deg", "force", "x_min", "x_max", "z_step"});
+  v.refuseUnknownKeys(
+      {"type", "plunge_duration", "depth", "rpy_deg", "force", "x_min", "x_max", "z_step"});
   control::RasterTaskParameters p;
   p.plunge_duration = io::readNonNegativeScalar(v.at("plunge_duration"));
   p.depth = io::readScalar(v.at("depth"));
@@ -159,9 +235,22 @@ ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario) {
   ClosedLoopScenario s;
   s.model = scenario.model;
   s.controller = readController(root.at("controller"), s.model.numArms());
-  s.environment = readEnvironment(root.at("environment"));
+  s.controller_model = scenario.controller_model;
+  const YamlValue environment = root.at("environment");
+  s.environment_type = readContactType(environment);
+  if (s.environment_type == ContactType::Peeling) {
+    s.environment = readEnvironment(environment);
+  } else {
+    s.environment.surface = readSurface(environment);
+    s.spring_damper = readSpringDamper(environment);
+  }
   s.controller.constraint_frame = s.environment.surface;  // one {C} for controller and wall
-  s.task = readTask(root.at("task"));
+  const YamlValue task = root.at("task");
+  s.task_type = readTaskType(task);
+  if (s.task_type == TaskType::Raster)
+    s.task = readTask(task);
+  else
+    s.waypoints = readWaypoints(task);
   readSimulation(root.at("simulation"), s.simulation, s.acceptance);
   s.noise = readNoise(root.at("noise"));
   try {

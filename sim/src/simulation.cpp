@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 #include "coop/control/noise.hpp"
@@ -10,12 +12,19 @@
 
 namespace coop::sim {
 
+using control::AxisSelection;
 using control::RasterPhase;
 
 void validate(const ClosedLoopScenario& s) {
   control::validate(s.controller, s.model.numArms());
   control::validate(s.environment);
-  control::validate(s.task);
+  if (s.environment_type == ContactType::SpringDamper) control::validate(s.spring_damper);
+  if (s.task_type == TaskType::Raster)
+    control::validate(s.task);
+  else
+    control::validate(s.waypoints);
+  if (s.controller_model && s.controller_model->numArms() != s.model.numArms())
+    throw std::invalid_argument("controller_model.arms: not one entry per arm");
   const SimulationParameters& p = s.simulation;
   if (!std::isfinite(p.duration) || p.duration <= 0.0)
     throw std::invalid_argument("simulation.duration: must be positive");
@@ -29,18 +38,33 @@ void validate(const ClosedLoopScenario& s) {
     throw std::invalid_argument("noise.sample_time: must be positive");
 }
 
-namespace {
-
-/// Tool motion (world) from the object state: Eq. 45 and 50 with the tool frame.
-Motion toolMotion(const CooperativeModel& model, const ObjectState& s) {
-  Motion object;
-  object.pose = s.pose;
-  object.twist = s.twist;
-  return rigidGraspMotion(object, model.object.tool);
+const char* taskTypeName(TaskType type) {
+  return type == TaskType::Raster ? "raster" : "waypoints";
 }
 
+const char* contactTypeName(ContactType type) {
+  return type == ContactType::Peeling ? "peeling" : "spring_damper";
+}
+
+std::unique_ptr<control::ContactModel> makeContactModel(const ClosedLoopScenario& s) {
+  if (s.environment_type == ContactType::SpringDamper)
+    return std::make_unique<control::SpringDamperContact>(s.environment.surface, s.spring_damper);
+  return std::make_unique<control::PeelingEnvironment>(s.environment);
+}
+
+std::unique_ptr<control::TaskSupervisor> makeTaskSupervisor(const ClosedLoopScenario& s, double t0,
+                                                            const Pose& tool0_C) {
+  if (s.task_type == TaskType::Waypoints)
+    return std::make_unique<control::WaypointTaskSupervisor>(s.waypoints, t0, tool0_C,
+                                                             s.controller.hic.force_axis);
+  return std::make_unique<control::RasterTaskSupervisor>(s.task, tool0_C,
+                                                         s.controller.hic.force_axis);
+}
+
+namespace {
+
 /// The tool point's position and velocity (world) from the object state: Eq. 8-9 with the
-/// tool's position, what the environment (Eq. 36) needs at every derivative evaluation.
+/// tool's position, what a contact model needs at every derivative evaluation.
 struct ToolPoint {
   Vec3 p_Wt, v_Wt;
 };
@@ -54,69 +78,145 @@ double internalWrenchNorm(const std::vector<Vec3>& p_oi, const VecX& h_stacked, 
   return scratch.norm();
 }
 
-class MetricsAccumulator {
+/// The plants' input function: the held controller output and disturbance, and `contact`
+/// (a concrete ContactModel, captured by value so that its call inlines) at the tool point.
+template <class Contact>
+InputFunction bindInputs(const control::CentralizedController& controller,
+                         const Vec6& held_disturbance, const CooperativeModel& model,
+                         const Contact& contact) {
+  return [&controller, &held_disturbance, &model, contact](double t, const ObjectState& state,
+                                                           CooperativeInput& input) {
+    controller.fillInput(t, input);
+    input.object_disturbance = held_disturbance;
+    for (Vec6& h : input.arm_disturbances) h.setZero();
+    const ToolPoint tool = toolPoint(model, state);
+    contact.toolWrench(tool.p_Wt, tool.v_Wt, input.tool_wrench);
+  };
+}
+
+int axisBits(const control::AxisSelection& s) {
+  int bits = 0;
+  for (int j = 0; j < 6; ++j)
+    if (s[static_cast<std::size_t>(j)]) bits |= 1 << j;
+  return bits;
+}
+
+/// The metrics of RunMetrics as an observer: per leg (between two switch events) the force
+/// error on the force axes and the position error on the translational position axes (in
+/// {C}, judged from acceptance.force_window after the switch); for the raster also the depth
+/// regulation of the plunge and the path's extents.
+class MetricsObserver final : public ClosedLoopObserver {
  public:
-  MetricsAccumulator(const ClosedLoopScenario& s, double y0_C, double dt)
-      : s_(s), dt_(dt), depth_(s.task.depth) {
-    m_.depth_step = std::abs(depth_ - y0_C);
+  MetricsObserver(const ClosedLoopScenario& s, double y0_C, double dt)
+      : s_(s), dt_(dt), depth_(s.task.depth), raster_(s.task_type == TaskType::Raster) {
+    m_.depth_step = raster_ ? std::abs(depth_ - y0_C) : 0.0;
     direction_ = depth_ >= y0_C ? 1.0 : -1.0;
     band_ = s.acceptance.settling_band * m_.depth_step;
+    plunge_done_ = !raster_;
   }
 
-  void startLeg(const TrajectorySample& row, const Vec6& ref_C, RasterPhase phase) {
+  void onStep(const StepView& v) override {
+    const control::ToolReference& ref = v.task->reference();
+    if (v.event) startLeg(v, ref.wrench);
+    add(v, ref);
+  }
+
+  void addInternal(double commanded, double measured) {
+    m_.max_internal_commanded = std::max(m_.max_internal_commanded, commanded);
+    m_.max_internal_measured = std::max(m_.max_internal_measured, measured);
+  }
+
+  RunMetrics finish() {
+    finishLeg();
+    if (!plunge_done_ || !raster_) m_.y_settling_time = -1.0;
+    m_.rms_y_error = count_y_ ? std::sqrt(sum_y2_ / count_y_) : 0.0;
+    m_.rms_orientation_error = count_e_ ? std::sqrt(sum_e2_ / count_e_) : 0.0;
+    if (total_force_samples_) {
+      m_.rms_force_error_x = std::sqrt(total_ex2_ / total_force_samples_);
+      m_.rms_force_error_z = std::sqrt(total_ez2_ / total_force_samples_);
+    }
+    for (const LegMetrics& leg : m_.legs)
+      m_.max_path_error = std::max(m_.max_path_error, leg.max_position_error);
+    return m_;
+  }
+
+ private:
+  void startLeg(const StepView& v, const Vec6& ref_C) {
     finishLeg();
     LegMetrics leg;
-    leg.index = row.leg;
-    leg.phase = control::phaseName(phase);
-    leg.start = row.t;
+    leg.index = v.task->legIndex();
+    leg.phase = v.task->legName();
+    leg.start = v.t;
     leg.reference_x = ref_C[0];
     leg.reference_z = ref_C[2];
+    leg.reference = ref_C;
+    leg.force_axes = v.task->forceAxes();
     m_.legs.push_back(leg);
     sum_ex2_ = sum_ez2_ = 0.0;
     z_sum_ = 0.0;
     z_count_ = 0;
+    leg_last_outside_ = -1.0;
   }
 
-  void add(const TrajectorySample& row, const Vec3& p_C, const Vec6& h_e_C, const Vec6& ref_C,
-           RasterPhase phase) {
+  void add(const StepView& v, const control::ToolReference& ref) {
     ++m_.control_steps;
-    const double t_rel = row.t - s_.simulation.start_time;
+    const Vec3& p_C = v.tool_C.pose.p;
+    const Vec6& h_e_C = v.h_e_C;
+    const Vec6& ref_C = ref.wrench;
+    const double t_rel = v.t - s_.simulation.start_time;
     const double ey = p_C.y() - depth_;
-    if (phase == RasterPhase::Plunge) {
+    if (raster_ && v.task->phaseCode() == static_cast<int>(control::RasterPhase::Plunge)) {
       if (std::abs(ey) > band_) last_outside_ = t_rel;
       m_.y_overshoot = std::max(m_.y_overshoot, direction_ * ey / std::max(m_.depth_step, 1e-300));
     } else {
-      if (!plunge_done_) {
+      if (!plunge_done_ || first_step_) {
+        if (!plunge_done_) {
+          m_.y_settling_time = last_outside_ < 0.0 ? 0.0 : last_outside_ + dt_;
+          if (last_outside_ >= t_rel - 1.5 * dt_) m_.y_settling_time = -1.0;  // never settled
+        }
         plunge_done_ = true;
-        m_.y_settling_time = last_outside_ < 0.0 ? 0.0 : last_outside_ + dt_;
-        if (last_outside_ >= t_rel - 1.5 * dt_) m_.y_settling_time = -1.0;  // never settled
         m_.x_min = m_.x_max = p_C.x();
         m_.z_min = m_.z_max = p_C.z();
       }
-      sum_y2_ += ey * ey;
-      ++count_y_;
+      if (raster_) {
+        sum_y2_ += ey * ey;
+        ++count_y_;
+      }
       m_.x_min = std::min(m_.x_min, p_C.x());
       m_.x_max = std::max(m_.x_max, p_C.x());
       m_.z_min = std::min(m_.z_min, p_C.z());
       m_.z_max = std::max(m_.z_max, p_C.z());
     }
+    first_step_ = false;
     if (m_.y_settling_time >= 0.0 && t_rel >= m_.y_settling_time)
       m_.y_max_error_after_settling = std::max(m_.y_max_error_after_settling, std::abs(ey));
-    sum_e2_ += row.tool_orientation_error_C.squaredNorm();
+    const Vec3 e_rot = v.out->tool_error_C.tail<3>();
+    sum_e2_ += e_rot.squaredNorm();
     ++count_e_;
-    m_.max_constraint_error = std::max(m_.max_constraint_error, row.constraint_error);
+    m_.max_constraint_error = std::max(m_.max_constraint_error, v.constraint_error);
 
     LegMetrics& leg = m_.legs.back();
-    leg.end = row.t + dt_;
+    leg.end = v.t + dt_;
     z_sum_ += p_C.z();
     ++z_count_;
     leg.z_mean = z_sum_ / z_count_;
-    if (row.t >= leg.start + s_.acceptance.force_window - 1e-9) {
+    double position_error = 0.0;
+    for (int j = 0; j < 3; ++j)
+      if (!leg.force_axes[static_cast<std::size_t>(j)])
+        position_error = std::max(position_error, std::abs(p_C[j] - ref.pose.p[j]));
+    leg.max_position_error = std::max(leg.max_position_error, position_error);  // whole leg
+    if (position_error > s_.acceptance.path_tolerance) leg_last_outside_ = v.t;
+    leg.position_settling_time =
+        leg_last_outside_ < 0.0 ? 0.0 : leg_last_outside_ + dt_ - leg.start;
+    if (v.t >= leg.start + s_.acceptance.force_window - 1e-9) {
       const double ex = h_e_C[0] - ref_C[0];
       const double ez = h_e_C[2] - ref_C[2];
       ++leg.samples;
       leg.max_error_x = std::max(leg.max_error_x, std::abs(ex));
       leg.max_error_z = std::max(leg.max_error_z, std::abs(ez));
+      for (int j = 0; j < 6; ++j)
+        if (leg.force_axes[static_cast<std::size_t>(j)])
+          leg.max_force_error = std::max(leg.max_force_error, std::abs(h_e_C[j] - ref_C[j]));
       sum_ex2_ += ex * ex;
       sum_ez2_ += ez * ez;
       total_ex2_ += ex * ex;
@@ -133,31 +233,14 @@ class MetricsAccumulator {
     leg.rms_error_z = std::sqrt(sum_ez2_ / leg.samples);
   }
 
-  void addInternal(double commanded, double measured) {
-    m_.max_internal_commanded = std::max(m_.max_internal_commanded, commanded);
-    m_.max_internal_measured = std::max(m_.max_internal_measured, measured);
-  }
-
-  RunMetrics finish() {
-    finishLeg();
-    if (!plunge_done_) m_.y_settling_time = -1.0;
-    m_.rms_y_error = count_y_ ? std::sqrt(sum_y2_ / count_y_) : 0.0;
-    m_.rms_orientation_error = count_e_ ? std::sqrt(sum_e2_ / count_e_) : 0.0;
-    if (total_force_samples_) {
-      m_.rms_force_error_x = std::sqrt(total_ex2_ / total_force_samples_);
-      m_.rms_force_error_z = std::sqrt(total_ez2_ / total_force_samples_);
-    }
-    return m_;
-  }
-
- private:
   const ClosedLoopScenario& s_;
   double dt_;
   double depth_;
+  bool raster_;
   double direction_ = 1.0;
   double band_ = 0.0;
-  double last_outside_ = -1.0;
-  bool plunge_done_ = false;
+  double last_outside_ = -1.0, leg_last_outside_ = -1.0;
+  bool plunge_done_ = false, first_step_ = true;
   double sum_y2_ = 0.0, sum_e2_ = 0.0, sum_ex2_ = 0.0, sum_ez2_ = 0.0;
   double total_ex2_ = 0.0, total_ez2_ = 0.0;
   long count_y_ = 0, count_e_ = 0, total_force_samples_ = 0;
@@ -166,151 +249,322 @@ class MetricsAccumulator {
   RunMetrics m_;
 };
 
+/// The trajectory rows (at the output rate) and RunOptions::on_step as an observer; the
+/// internal wrenches (commanded, and of the plant's grasp wrenches) on output rows.
+class RecordingObserver final : public ClosedLoopObserver {
+ public:
+  RecordingObserver(const ClosedLoopScenario& s, Plant& plant, const ClosedLoop& loop,
+                    const RunOptions& options, MetricsObserver& metrics, RunResult& result)
+      : s_(s),
+        plant_(plant),
+        loop_(loop),
+        options_(options),
+        metrics_(metrics),
+        result_(result),
+        n_(s.model.numArms()),
+        decimation_(std::max(1L, std::lround(s.controller.rate / s.simulation.output_rate))),
+        R_WC_(s.controller.constraint_frame.q.toRotationMatrix()),
+        grasp_wrenches_(static_cast<std::size_t>(n_), Vec6::Zero()),
+        stacked_(VecX::Zero(6 * n_)),
+        scratch_(VecX::Zero(6 * n_)),
+        p_oi_(static_cast<std::size_t>(n_), Vec3::Zero()) {
+    result_.samples.reserve(static_cast<std::size_t>(loop.steps() / decimation_ + 2));
+  }
+
+  void onStep(const StepView& v) override {
+    const bool output_row = v.k % decimation_ == 0;
+    if (!output_row && !options_.on_step) return;
+    const Pose& x_WC = s_.controller.constraint_frame;
+    const control::ToolReference& reference = v.task->reference();
+    TrajectorySample row;
+    row.t = v.t;
+    row.tool_position = v.p_Wt;
+    row.tool_orientation_error_C = v.out->tool_error_C.tail<3>();
+    row.tool_wrench = v.h_e;
+    row.measured_wrench = v.h_e_measured;
+    row.object = v.state->pose;
+    row.constraint_error = v.constraint_error;
+    row.phase = v.task->phaseCode();
+    row.leg = v.task->legIndex();
+    row.reference_wrench = rotateSpatial(R_WC_, reference.wrench);
+    row.reference_position = x_WC.p + R_WC_ * reference.pose.p;
+    row.tool_position_C = v.tool_C.pose.p;
+    row.tool_twist_C = v.tool_C.twist;
+    row.tool_wrench_C = v.h_e_C;
+    row.measured_wrench_C = unrotateSpatial(R_WC_, v.h_e_measured);
+    row.reference_wrench_C = reference.wrench;
+    row.reference_position_C = reference.pose.p;
+    row.reference_velocity_C = reference.twist.head<3>();
+    row.force_axes = axisBits(v.task->forceAxes());
+    if (output_row) {
+      row.internal_commanded = internalWrenchNorm(loop_.controller().graspPoints(),
+                                                  v.out->arm_wrenches_stacked, scratch_);
+      plant_.graspWrenches(grasp_wrenches_);
+      for (int i = 0; i < n_; ++i) {
+        stacked_.segment<6>(6 * i) = grasp_wrenches_[static_cast<std::size_t>(i)];
+        p_oi_[static_cast<std::size_t>(i)] = v.state->pose.q * s_.model.arms[i].grasp.p;
+      }
+      row.internal_measured = internalWrenchNorm(p_oi_, stacked_, scratch_);
+      metrics_.addInternal(row.internal_commanded, row.internal_measured);
+      result_.samples.push_back(row);
+    }
+    if (options_.on_step) options_.on_step(row);
+  }
+
+ private:
+  const ClosedLoopScenario& s_;
+  Plant& plant_;
+  const ClosedLoop& loop_;
+  const RunOptions& options_;
+  MetricsObserver& metrics_;
+  RunResult& result_;
+  int n_;
+  long decimation_;
+  Mat3 R_WC_;
+  std::vector<Vec6> grasp_wrenches_;
+  VecX stacked_, scratch_;
+  std::vector<Vec3> p_oi_;
+};
+
 }  // namespace
+
+struct ClosedLoop::Noise {
+  control::BandLimitedWhiteNoise sensor, object;
+};
+
+ClosedLoop::ClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOptions& options)
+    : s_(s),
+      plant_(plant),
+      noise_(options.noise && s.noise.enabled),
+      controller_(s.controllerModel(), s.controller),
+      contact_(makeContactModel(s)),
+      R_WC_(s.controller.constraint_frame.q.toRotationMatrix()),
+      t0_(s.simulation.start_time),
+      dt_(controller_.period()),
+      state_(s.simulation.initial_state) {
+  validate(s);
+  const double duration = options.duration > 0.0 ? options.duration : s.simulation.duration;
+  steps_ = std::lround(duration / dt_);
+  noise_sources_ = std::make_unique<Noise>(Noise{
+      control::BandLimitedWhiteNoise(s.noise.sensor_power, s.noise.sample_time, options.seed, 1),
+      control::BandLimitedWhiteNoise(s.noise.disturbance_power, s.noise.sample_time, options.seed,
+                                     2)});
+  // The same input function for both plants; the contact model's concrete type captured.
+  const CooperativeModel& model = s.model;
+  if (const auto* peeling = dynamic_cast<const control::PeelingEnvironment*>(contact_.get()))
+    plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, *peeling));
+  else if (const auto* spring = dynamic_cast<const control::SpringDamperContact*>(contact_.get()))
+    plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, *spring));
+  const ToolPoint tool = toolPoint(model, state_);
+  const Pose tool_W{tool.p_Wt, state_.pose.q * model.object.tool.q};
+  Pose tool0_C;
+  tool0_C.p = control::pointInFrame(s.controller.constraint_frame, R_WC_, tool_W.p);
+  tool0_C.q = s.controller.constraint_frame.q.conjugate() * tool_W.q;
+  task_ = makeTaskSupervisor(s, t0_, tool0_C);
+  try {
+    plant_.initialize(t0_, state_);
+  } catch (const std::exception& e) {
+    failure_ = std::string("the plant could not start: ") + e.what();
+    stopped_ = true;
+  }
+}
+
+ClosedLoop::~ClosedLoop() = default;
+
+bool ClosedLoop::step() {
+  if (stopped_) return false;
+  const long k = k_;
+  const double t = t0_ + static_cast<double>(k) * dt_;
+  if (k > 0) {  // the plant from t_{k-1} to t_k under the held inputs
+    try {
+      plant_.advanceTo(t);
+    } catch (const std::exception& e) {
+      failure_ = std::string("the plant diverged: ") + e.what();
+      stopped_ = true;
+      return false;
+    }
+    state_ = plant_.objectState();
+    if (!state_.pose.p.allFinite() || !state_.twist.allFinite() ||
+        !state_.pose.q.coeffs().allFinite()) {
+      failure_ = "the plant diverged: non-finite state at t = " + std::to_string(t) + " s";
+      stopped_ = true;
+      return false;
+    }
+    constraint_error_ = plant_.constraintError();
+    if (!(constraint_error_ <= s_.simulation.constraint_tolerance)) {
+      failure_ = "the plant diverged: weld constraint error " + std::to_string(constraint_error_) +
+                 " above the tolerance " + std::to_string(s_.simulation.constraint_tolerance) +
+                 " at t = " + std::to_string(t) + " s";
+      stopped_ = true;
+      return false;
+    }
+  }
+  // Sense: the tool kinematics once (plant model), the contact wrench and the sensor.
+  StepView v;
+  v.k = k;
+  v.t = t;
+  v.state = &state_;
+  const CooperativeModel& model = s_.model;
+  const Vec3 p_ot = state_.pose.q * model.object.tool.p;
+  v.p_Wt = state_.pose.p + p_ot;
+  v.v_Wt = state_.twist.head<3>() + state_.twist.tail<3>().cross(p_ot);
+  const Pose& x_WC = s_.controller.constraint_frame;
+  v.tool_C.pose.p = control::pointInFrame(x_WC, R_WC_, v.p_Wt);
+  v.tool_C.pose.q = x_WC.q.conjugate() * (state_.pose.q * model.object.tool.q);
+  v.tool_C.twist << R_WC_.transpose() * v.v_Wt, R_WC_.transpose() * state_.twist.tail<3>();
+  contact_->toolWrench(v.p_Wt, v.v_Wt, v.h_e);
+  v.h_e_measured = v.h_e;
+  if (noise_) v.h_e_measured += noise_sources_->sensor.at(t - t0_);
+  v.h_e_C = unrotateSpatial(R_WC_, v.h_e);
+  // Supervise and control; the held inputs of the period [t_k, t_k+1) written once.
+  v.event = task_->update(t, v.tool_C) || k == 0;
+  if (v.event) controller_.setForceAxes(task_->forceAxes());
+  v.task = task_.get();
+  v.out = &controller_.step(t, state_, v.h_e_measured, task_->reference());
+  held_disturbance_ = noise_ ? noise_sources_->object.at(t - t0_) : Vec6::Zero();
+  v.constraint_error = constraint_error_;
+  for (ClosedLoopObserver* o : observers_) o->onStep(v);
+  t_ = t;
+  if (k == steps_) {
+    complete_ = true;
+    stopped_ = true;
+    return false;
+  }
+  ++k_;
+  return true;
+}
 
 RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  validate(s);
   RunResult result;
   result.plant = plant.kind();
   result.seed = options.seed;
   result.noise = options.noise && s.noise.enabled;
   result.duration = options.duration > 0.0 ? options.duration : s.simulation.duration;
 
-  const CooperativeModel& model = s.model;
-  const int n = model.numArms();
-  control::CentralizedController controller(model, s.controller);
-  const double dt = controller.period();
-  const double t0 = s.simulation.start_time;
-  const long steps = std::lround(result.duration / dt);
-  const long decimation = std::max(1L, std::lround(s.controller.rate / s.simulation.output_rate));
-  const Pose& x_WC = s.controller.constraint_frame;
-  const Mat3 R_WC = x_WC.q.toRotationMatrix();
+  ClosedLoop loop(s, plant, options);
+  const ObjectState& x0 = s.simulation.initial_state;
+  const double y0_C =
+      control::pointInFrame(s.controller.constraint_frame, toolPoint(s.model, x0).p_Wt).y();
+  MetricsObserver metrics(s, y0_C, loop.period());
+  RecordingObserver recorder(s, plant, loop, options, metrics, result);
+  loop.addObserver(metrics);
+  loop.addObserver(recorder);
 
-  control::BandLimitedWhiteNoise sensor_noise(s.noise.sensor_power, s.noise.sample_time,
-                                              options.seed, 1);
-  control::BandLimitedWhiteNoise object_noise(s.noise.disturbance_power, s.noise.sample_time,
-                                              options.seed, 2);
-
-  // The held disturbance and the continuous environment, fed with the held controller output
-  // to the plant through one input function (the same for both plants).
-  Vec6 held_disturbance = Vec6::Zero();
-  const control::PeelingEnvironment environment(s.environment);
-  plant.setInputFunction([&controller, &held_disturbance, &model, environment](
-                             double t, const ObjectState& state, CooperativeInput& input) {
-    controller.fillInput(t, input);
-    input.object_disturbance = held_disturbance;
-    for (Vec6& h : input.arm_disturbances) h.setZero();
-    const ToolPoint tool = toolPoint(model, state);
-    environment.toolWrench(tool.p_Wt, tool.v_Wt, input.tool_wrench);
-  });
-
-  ObjectState state = s.simulation.initial_state;
-  const Motion tool0_C = control::motionInFrame(x_WC, toolMotion(model, state));
-  control::RasterTaskSupervisor supervisor(s.task, tool0_C.pose);
-  MetricsAccumulator metrics(s, tool0_C.pose.p.y(), dt);
-
-  std::vector<Vec6> grasp_wrenches(n, Vec6::Zero());
-  VecX stacked = VecX::Zero(6 * n), scratch = VecX::Zero(6 * n);
-  std::vector<Vec3> p_oi(n, Vec3::Zero());
-  result.samples.reserve(static_cast<std::size_t>(steps / decimation + 2));
   auto last_progress = wall_start;
-
-  double constraint_error = 0.0;  // of `state` (0 at the start)
-  for (long k = 0; k <= steps; ++k) {
-    const double t = t0 + static_cast<double>(k) * dt;
-    const ToolPoint tool_W = toolPoint(model, state);
-    const Vec3 p_C = control::pointInFrame(x_WC, R_WC, tool_W.p_Wt);  // the tool's ^C position
-    Vec6 h_e;
-    environment.toolWrench(tool_W.p_Wt, tool_W.v_Wt, h_e);
-    Vec6 h_e_measured = h_e;
-    if (result.noise) h_e_measured += sensor_noise.at(t - t0);
-    const bool switched = supervisor.update(t, p_C);
-    const control::ToolReference& reference = supervisor.reference();
-    const control::ControllerOutput& out = controller.step(t, state, h_e_measured, reference);
-    held_disturbance = result.noise ? object_noise.at(t - t0) : Vec6::Zero();
-    if (k == 0) {
-      try {
-        plant.initialize(t, state);
-      } catch (const std::exception& e) {
-        result.failure = std::string("the plant could not start: ") + e.what();
-        break;
-      }
-    }
-
-    TrajectorySample row;
-    row.t = t;
-    row.tool_position = tool_W.p_Wt;
-    row.tool_orientation_error_C = out.tool_error_C.tail<3>();
-    row.tool_wrench = h_e;
-    row.measured_wrench = h_e_measured;
-    row.object = state.pose;
-    row.constraint_error = constraint_error;
-    row.phase = static_cast<int>(supervisor.phase());
-    row.leg = supervisor.legIndex();
-    const Vec6 h_e_C = unrotateSpatial(R_WC, h_e);
-    if (k == 0 || switched) metrics.startLeg(row, reference.wrench, supervisor.phase());
-    metrics.add(row, p_C, h_e_C, reference.wrench, supervisor.phase());
-    const bool output_row = k % decimation == 0;
-    if (output_row || options.on_step) {  // the reference in {W}: only rows that are kept
-      row.reference_wrench = rotateSpatial(R_WC, reference.wrench);
-      row.reference_position = x_WC.p + R_WC * reference.pose.p;
-    }
-    if (output_row) {
-      row.internal_commanded =
-          internalWrenchNorm(controller.graspPoints(), out.arm_wrenches_stacked, scratch);
-      plant.graspWrenches(grasp_wrenches);
-      for (int i = 0; i < n; ++i) {
-        stacked.segment<6>(6 * i) = grasp_wrenches[i];
-        p_oi[i] = state.pose.q * model.arms[i].grasp.p;
-      }
-      row.internal_measured = internalWrenchNorm(p_oi, stacked, scratch);
-      metrics.addInternal(row.internal_commanded, row.internal_measured);
-      result.samples.push_back(row);
-    }
-    if (options.on_step) options.on_step(row);
-    result.end_time = t;
-    if (k == steps) {
-      result.complete = true;
-      break;
-    }
-
-    try {
-      plant.advanceTo(t0 + static_cast<double>(k + 1) * dt);
-    } catch (const std::exception& e) {
-      result.failure = std::string("the plant diverged: ") + e.what();
-      break;
-    }
-    state = plant.objectState();
-    if (!state.pose.p.allFinite() || !state.twist.allFinite() ||
-        !state.pose.q.coeffs().allFinite()) {
-      result.failure =
-          "the plant diverged: non-finite state at t = " + std::to_string(t0 + (k + 1) * dt) + " s";
-      break;
-    }
-    constraint_error = plant.constraintError();
-    if (!(constraint_error <= s.simulation.constraint_tolerance)) {
-      result.failure = "the plant diverged: weld constraint error " +
-                       std::to_string(constraint_error) + " above the tolerance " +
-                       std::to_string(s.simulation.constraint_tolerance) +
-                       " at t = " + std::to_string(t0 + (k + 1) * dt) + " s";
-      break;
-    }
+  long k = 0;
+  while (loop.step()) {
     if (options.progress && (k & 255) == 0) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_progress > std::chrono::milliseconds(100)) {
         last_progress = now;
-        options.progress(t - t0, result.duration);
+        options.progress(loop.time() - s.simulation.start_time, result.duration);
       }
     }
+    ++k;
   }
+  result.complete = loop.complete();
+  result.failure = loop.failure();
+  result.end_time = loop.time();
   result.metrics = metrics.finish();
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
 }
 
+std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
+  std::vector<std::string> w;
+  const CooperativeModel& model = s.model;
+  const ObjectState& x0 = s.simulation.initial_state;
+  const Pose& x_WC = s.controller.constraint_frame;
+  const Vec3 p_C = control::pointInFrame(x_WC, toolPoint(model, x0).p_Wt);
+  const Quat q_C = x_WC.q.conjugate() * (x0.pose.q * model.object.tool.q);
+  auto number = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return std::string(b);
+  };
+  if (p_C.y() < -1e-9)
+    w.push_back(
+        "simulation.initial_state: the tool starts outside the material side of {C} (^C y = " +
+        number(p_C.y()) + " m < 0): no contact until the task moves it there");
+  auto angleDeg = [](const Quat& a, const Quat& b) {
+    return 180.0 / M_PI * 2.0 * std::acos(std::min(1.0, std::abs(a.dot(b))));
+  };
+  static const char* axis[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  AxisSelection axes = s.controller.hic.force_axis;
+  std::array<bool, 6> has_reference{};
+  if (s.task_type == TaskType::Raster) {
+    const double a = angleDeg(s.task.orientation, q_C);
+    if (a > 30.0)
+      w.push_back("task.rpy_deg: " + number(a) +
+                  " degrees from the tool's initial orientation in {C}");
+    has_reference[0] = has_reference[2] = true;
+  } else {
+    std::array<bool, 6> selected = axes;
+    for (std::size_t k = 0; k < s.waypoints.segments.size(); ++k) {
+      const control::WaypointSegment& g = s.waypoints.segments[k];
+      if (k == 0 && g.sets_orientation) {
+        const double a = angleDeg(g.orientation, q_C);
+        if (a > 30.0)
+          w.push_back("task.segments[0]: orientation " + number(a) +
+                      " degrees from the tool's initial orientation in {C}");
+      }
+      if (g.sets_force_axes) selected = g.force_axes;
+      for (std::size_t j = 0; j < 6; ++j) {
+        axes[j] = axes[j] || selected[j];
+        if (selected[j] && g.wrench[static_cast<int>(j)] != 0.0) has_reference[j] = true;
+      }
+    }
+  }
+  for (std::size_t j = 0; j < 6; ++j)
+    if (axes[j] && !has_reference[j])
+      w.push_back(std::string("force axis ") + axis[j] +
+                  " of {C} has a zero force reference throughout the task");
+  return w;
+}
+
+namespace {
+
+/// The checks of a waypoint task: position settling after each switch, force error after
+/// each switch (where a force axis is selected), path error, all in {C}.
+std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const RunResult& r) {
+  const AcceptanceParameters& a = s.acceptance;
+  const RunMetrics& m = r.metrics;
+  std::vector<AcceptanceCheck> checks;
+  auto add = [&](std::string name, double value, double limit, bool pass, std::string what) {
+    checks.push_back({std::move(name), value, limit, pass, std::move(what)});
+  };
+  double worst_settling = 0.0, worst_force = 0.0, force_scale = 0.0;
+  bool any_force_axis = false;
+  for (const LegMetrics& leg : m.legs) {
+    worst_settling = std::max(worst_settling, leg.position_settling_time);
+    for (int j = 0; j < 6; ++j)
+      if (leg.force_axes[static_cast<std::size_t>(j)]) {
+        any_force_axis = true;
+        force_scale = std::max(force_scale, std::abs(leg.reference[j]));
+      }
+    if (leg.samples > 0) worst_force = std::max(worst_force, leg.max_force_error);
+  }
+  add("position_settling_time", worst_settling, a.settling_time,
+      !m.legs.empty() && worst_settling <= a.settling_time,
+      "longest time after a switch until the ^C position error on the position axes stays "
+      "within the path tolerance [s]");
+  if (any_force_axis) {
+    const double limit = a.force_tolerance * force_scale;
+    add("force_error_after_switch", worst_force, limit, worst_force < limit,
+        "max |h_e - h_t^d| in {C} on the force axes from the window after each switch to the "
+        "next [N | N m]; limit: force_tolerance times the largest force reference");
+  }
+  add("path_error", m.max_path_error, a.path_tolerance, m.max_path_error <= a.path_tolerance,
+      "max |p - p^d| in {C} on the translational position axes over the run [m]");
+  return checks;
+}
+
+}  // namespace
+
 std::vector<AcceptanceCheck> acceptanceChecks(const ClosedLoopScenario& s, const RunResult& r) {
+  if (s.task_type == TaskType::Waypoints) return waypointChecks(s, r);
   const AcceptanceParameters& a = s.acceptance;
   const RunMetrics& m = r.metrics;
   std::vector<AcceptanceCheck> checks;

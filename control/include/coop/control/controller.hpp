@@ -85,6 +85,12 @@ class CentralizedController {
   /// h_i^d (no allocation; `input` sized for N).
   void fillInput(double t, CooperativeInput& input) const;
 
+  /// Replace the force-axis selection S of Eq. 4 (a task supervisor's switch; held until the
+  /// next call).
+  void setForceAxes(const std::array<bool, 6>& force_axes) {
+    parameters_.hic.force_axis = force_axes;
+  }
+
   double period() const { return period_; }
   const CooperativeModel& model() const { return model_; }
   const ControllerParameters& parameters() const { return parameters_; }

@@ -7,6 +7,10 @@
 // e_y the surface normal. h_e, the wrench the tool exerts on the environment (what the
 // force/torque sensor reads, DESIGN §2), is the negative of that, world components, about the
 // tool point.
+//
+// Beside it the compliant surface (SpringDamperContact) and the interface both implement
+// (ContactModel): the wrench on the tool from the tool point's position and velocity, which the
+// plants evaluate inside the integration.
 #pragma once
 
 #include <algorithm>
@@ -36,9 +40,19 @@ inline double depthBelowSurface(const Vec3& y_WC, const Vec3& p_WC, const Vec3& 
 /// d_m = max(0, ^C y_t) for the tool point p_Wt (world).
 double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_Wt);
 
+/// A contact model: h_e (6, world, about the tool point; the wrench the tool exerts on the
+/// environment) from the tool point's position p_Wt and velocity v_Wt (3 each, world). The
+/// closed loop calls it inside the integration (at every derivative evaluation of either plant)
+/// and once per control period for the sensor.
+class ContactModel {
+ public:
+  virtual ~ContactModel() = default;
+  virtual void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const = 0;
+};
+
 /// Eq. 36 with the surface's rotation R_WC formed once (the plants call it at every
 /// derivative evaluation).
-class PeelingEnvironment {
+class PeelingEnvironment final : public ContactModel {
  public:
   explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
   /// h_e (6, world, about the tool point) for the tool point's position p_Wt and velocity
@@ -46,7 +60,7 @@ class PeelingEnvironment {
   /// argument, and the function inline: the plants call this at every derivative evaluation,
   /// and a Vec6 returned through memory, or a Vec3 argument stored just before the call, is
   /// read with wider loads than it was stored with, which stalls.
-  void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const;
+  void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const override;
   const PeelingEnvironmentParameters& parameters() const { return parameters_; }
 
  private:
@@ -72,6 +86,42 @@ inline void PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v, Vec6
   h_e.head<3>().noalias() = -(R_WC_ * force_on_tool_C);
   h_e.tail<3>() = -torque_on_tool_C_y * R_WC_.col(1);
 }
+
+/// Tangential friction of the compliant surface.
+enum class FrictionLaw { None, Viscous, Coulomb };
+
+/// A compliant, unilateral surface: the X-Z plane of {C}, material at ^C y > 0 (as the
+/// peeling environment). Penetration d = ^C y_t, its rate d' = ^C v_y.
+struct SpringDamperParameters {
+  double stiffness = 0.0;  ///< k [N/m]
+  double damping = 0.0;    ///< c [N s/m]
+  FrictionLaw friction = FrictionLaw::None;
+  double viscous_friction = 0.0;      ///< b [N s/m] (FrictionLaw::Viscous)
+  double friction_coefficient = 0.0;  ///< mu [-] (FrictionLaw::Coulomb)
+  double slip_velocity = 1e-3;        ///< v_s [m/s], regularization of FrictionLaw::Coulomb
+};
+
+/// Throws std::invalid_argument naming the key (environment.stiffness ...) when a value is
+/// negative or not finite, or slip_velocity is not positive.
+void validate(const SpringDamperParameters& parameters);
+
+/// The spring-damper contact in {C} (surface pose x_WC): for d > 0 the normal force magnitude
+///   lambda = max(0, k d + c d')     (unilateral: the surface only pushes),
+/// the tangential force on the tool with v_t the ^C x, z velocity
+///   viscous: -b v_t;  Coulomb (regularized): -mu lambda v_t / sqrt(|v_t|^2 + v_s^2);
+/// no friction and no force for d <= 0. The force on the tool is -lambda e_y + friction; h_e is
+/// its negative, world components, about the tool point (no torque).
+class SpringDamperContact final : public ContactModel {
+ public:
+  SpringDamperContact(const Pose& surface, const SpringDamperParameters& parameters);
+  void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const override;
+  const SpringDamperParameters& parameters() const { return parameters_; }
+
+ private:
+  Pose surface_;
+  SpringDamperParameters parameters_;
+  Mat3 R_WC_;
+};
 
 /// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
 /// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e).

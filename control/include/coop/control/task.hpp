@@ -2,13 +2,39 @@
 // {C}: for 0 <= t < plunge_duration the tool plunges to the depth with zero tangential force
 // references; then force legs -X until ^C x_t <= x_min, -Z until z_step lower, +X until
 // ^C x_t >= x_max, -Z z_step, repeated. The inactive tangential axis has reference 0.
+// Beside it the waypoint supervisor (segments with a quintic time law) and the interface the
+// closed loop drives both through (TaskSupervisor).
 #pragma once
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "coop/control/hybrid_impedance.hpp"
 
 namespace coop::control {
+
+/// Force-axis selection S of Eq. 4 over the axes [x, y, z, rx, ry, rz] of {C}.
+using AxisSelection = std::array<bool, 6>;
+
+/// A task supervisor: the per-axis references of the tool in {C} (pose, velocity and
+/// acceleration feed-forward, wrench) and the force-axis selection, advanced once per control
+/// period with the tool's motion in {C}. A switch event (a new leg or segment: the force
+/// references or the selection may change) is what update() returns true for.
+class TaskSupervisor {
+ public:
+  virtual ~TaskSupervisor() = default;
+  /// Advance to time t with the tool's pose and twist in {C}. True at a switch event.
+  virtual bool update(double t, const Motion& tool_C) = 0;
+  virtual const ToolReference& reference() const = 0;
+  virtual const AxisSelection& forceAxes() const = 0;
+  /// 0 for the first leg / segment, then 1, 2, ... at each event.
+  virtual int legIndex() const = 0;
+  /// The current leg's name (raster phase name, or "segment k").
+  virtual std::string legName() const = 0;
+  /// An integer for the trajectory's phase column (raster phase, or segment index).
+  virtual int phaseCode() const = 0;
+};
 
 struct RasterTaskParameters {
   double plunge_duration = 2.0;         ///< [s]
@@ -34,29 +60,93 @@ enum class RasterPhase {
 /// Short name of a phase: plunge, -x, -z, +x, -z.
 const char* phaseName(RasterPhase phase);
 
-class RasterTaskSupervisor {
+class RasterTaskSupervisor final : public TaskSupervisor {
  public:
   /// `initial_tool_C`: tool pose in {C} at the start; its x and z are the position references
-  /// of the (force-controlled) tangential axes.
-  RasterTaskSupervisor(const RasterTaskParameters& parameters, const Pose& initial_tool_C);
+  /// of the (force-controlled) tangential axes. `force_axes`: the controller's selection (the
+  /// raster keeps it).
+  RasterTaskSupervisor(const RasterTaskParameters& parameters, const Pose& initial_tool_C,
+                       const AxisSelection& force_axes = AxisSelection{});
 
   /// Advance the phase for the measured tool position in {C} at time t. Returns true when the
   /// phase changed (a force-reference switch).
   bool update(double t, const Vec3& p_Ct);
+  bool update(double t, const Motion& tool_C) override { return update(t, tool_C.pose.p); }
 
-  const ToolReference& reference() const { return reference_; }
+  const ToolReference& reference() const override { return reference_; }
+  const AxisSelection& forceAxes() const override { return force_axes_; }
   RasterPhase phase() const { return phase_; }
   /// 0 for the plunge, then 1, 2, ... for each leg.
-  int legIndex() const { return leg_index_; }
+  int legIndex() const override { return leg_index_; }
+  std::string legName() const override { return phaseName(phase_); }
+  int phaseCode() const override { return static_cast<int>(phase_); }
 
  private:
   void enter(RasterPhase phase, const Vec3& p_Ct);
 
   RasterTaskParameters parameters_;
   ToolReference reference_;
+  AxisSelection force_axes_;
   RasterPhase phase_ = RasterPhase::Plunge;
   int leg_index_ = 0;
   double z_leg_start_ = 0.0;
+};
+
+/// One segment of a waypoint task, in {C}: over `duration` the position axes move from the
+/// previous segment's end pose (the tool's initial pose for the first) to `position` and
+/// `orientation` (each kept from the previous end when not set) with the quintic time law of
+/// quinticTimeLaw; `wrench` is ^C h_t^d on the force axes over the whole segment;
+/// `force_axes` (when set) replaces the selection from the segment's start on (it stays for
+/// later segments that set none).
+struct WaypointSegment {
+  double duration = 1.0;  ///< [s] > 0
+  bool sets_position = true, sets_orientation = true;
+  Vec3 position = Vec3::Zero();         ///< ^C p_t^d at the segment's end [m]
+  Quat orientation = Quat::Identity();  ///< ^C q_t^d at the segment's end
+  Vec6 wrench = Vec6::Zero();           ///< ^C h_t^d [N, N m]
+  bool sets_force_axes = false;
+  AxisSelection force_axes{};
+};
+
+struct WaypointTaskParameters {
+  std::vector<WaypointSegment> segments;
+};
+
+/// Throws std::invalid_argument naming the key (task.segments[k].duration ...).
+void validate(const WaypointTaskParameters& parameters);
+
+/// The quintic (minimum-jerk) time law s(tau) = 10 tau^3 - 15 tau^4 + 6 tau^5 on tau in
+/// [0, 1] (clamped outside) and its first two derivatives with respect to tau: zero velocity
+/// and acceleration at both ends. Returns {s, ds/dtau, d2s/dtau2}.
+std::array<double, 3> quinticTimeLaw(double tau);
+
+/// The waypoint task: segment k runs over [t0 + T_0 + ... + T_{k-1}, ... + T_k); after the
+/// last it holds the last segment's end pose and wrench. Position: p0 + s (p1 - p0);
+/// orientation: exp(s theta u) q0 with theta u the rotation vector of q1 q0^-1 ({C}
+/// components); velocity and acceleration feed-forward the exact derivatives of both. Every
+/// segment start after the first is an event.
+class WaypointTaskSupervisor final : public TaskSupervisor {
+ public:
+  WaypointTaskSupervisor(const WaypointTaskParameters& parameters, double t0,
+                         const Pose& initial_tool_C, const AxisSelection& initial_force_axes);
+
+  bool update(double t, const Motion& tool_C) override;
+  const ToolReference& reference() const override { return reference_; }
+  const AxisSelection& forceAxes() const override { return force_axes_; }
+  int legIndex() const override { return segment_; }
+  std::string legName() const override { return "segment " + std::to_string(segment_); }
+  int phaseCode() const override { return segment_; }
+
+ private:
+  void enter(int segment);
+  void interpolate(double t);
+
+  WaypointTaskParameters parameters_;
+  std::vector<double> start_times_;  ///< of each segment
+  std::vector<Pose> start_poses_;    ///< of each segment
+  ToolReference reference_;
+  AxisSelection force_axes_;
+  int segment_ = 0;
 };
 
 }  // namespace coop::control

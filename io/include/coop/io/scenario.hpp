@@ -16,9 +16,14 @@
 // the others positive semi-definite. A pose gives `rpy_deg` (degrees, fixed X-Y-Z) or
 // `orientation` [w, x, y, z]. Unknown keys are refused; the top-level sections `controller`,
 // `environment`, `task`, `simulation` and `noise` belong to other loaders, which read them
-// from Scenario::document.
+// from Scenario::document. The optional `controller_model` section overrides any of the keys
+// above for the controller only:
+//   controller_model:
+//     object: {mass: 11.0}                # the others kept from `object`
+//     arms: [{}, {grasp: {position: [1, -1, 1.05], rpy_deg: [30, -30, 20]}}, {}]
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +38,10 @@ struct Scenario {
   YamlValue document;                  ///< the parsed file (root), for the other sections
   CooperativeModel model;              ///< validated by makeCooperativeModel
   std::vector<std::string> arm_names;  ///< in scenario order (== model.arms[i].name)
+  /// The optional `controller_model:` section: what the controller believes, the plant's
+  /// model with the section's keys overriding (same names as `gravity`, `object` and `arms`;
+  /// `arms` a list of one (possibly empty) entry per arm). Absent: no value.
+  std::optional<CooperativeModel> controller_model;
 };
 
 /// Top-level sections of a scenario that loadScenario accepts without reading them.

@@ -1,0 +1,364 @@
+// Tasks and contact models beyond the paper's raster: the waypoint supervisor's references
+// (quintic time law, consistent feed-forward, force-axis switches), the spring-damper contact
+// law, the {C} columns of the trajectory, and the fixtures of fixtures/tasks (2 arms pressing
+// on a floor, 4 anisotropic arms on a 45-degree wall, the paper case with a 10 % mass error in
+// the controller's model): both plants agree, and the task-aware acceptance holds.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "coop/control/environment.hpp"
+#include "coop/control/task.hpp"
+#include "coop/io/input_error.hpp"
+#include "coop/sim/scenario_sections.hpp"
+
+using namespace coop;
+using namespace coop::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string sourceRoot() {
+  const std::string file = __FILE__;
+  return file.substr(0, file.rfind("/verification/"));
+}
+
+std::string taskFixture(const std::string& name) {
+  return sourceRoot() + "/fixtures/tasks/" + name;
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The fixture `name` with `from` replaced by `to` (which must occur), in a temporary file.
+std::string variant(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = fileText(taskFixture(name));
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const fs::path p = fs::temp_directory_path() / ("coop_tasks_variant_" + name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+struct Recorded {
+  RunResult result;
+  std::vector<TrajectorySample> steps;
+};
+
+Recorded run(const ClosedLoopScenario& s, PlantKind kind, double duration) {
+  auto plant = makePlant(kind, s.model, s.simulation.reduced, s.simulation.reference);
+  Recorded r;
+  RunOptions o;
+  o.duration = duration;
+  o.noise = false;
+  o.on_step = [&r](const TrajectorySample& row) { r.steps.push_back(row); };
+  r.result = runClosedLoop(s, *plant, o);
+  return r;
+}
+
+control::WaypointTaskParameters twoSegments() {
+  control::WaypointTaskParameters p;
+  control::WaypointSegment a;
+  a.duration = 2.0;
+  a.position = Vec3(0.4, -0.2, 0.1);
+  a.orientation = quatFromRpyDeg(Vec3(20, -10, 30));
+  a.wrench << 0, 3, 0, 0, 0, 0;
+  control::WaypointSegment b;
+  b.duration = 1.0;
+  b.sets_position = false;
+  b.orientation = Quat::Identity();
+  b.wrench << 0, 7, 0, 0, 0, 0;
+  b.sets_force_axes = true;
+  b.force_axes = {false, true, false, false, false, false};
+  p.segments = {a, b};
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("Quintic time law: ends at rest, derivatives consistent", "[control][task]") {
+  using control::quinticTimeLaw;
+  CHECK(quinticTimeLaw(0.0)[0] == 0.0);
+  CHECK(quinticTimeLaw(1.0)[0] == 1.0);
+  CHECK(quinticTimeLaw(0.5)[0] == Approx(0.5));
+  for (double e : {1e-9, 1.0 - 1e-9}) {
+    CHECK(std::abs(quinticTimeLaw(e)[1]) < 1e-6);
+    CHECK(std::abs(quinticTimeLaw(e)[2]) < 1e-6);
+  }
+  const double h = 1e-6;
+  for (double tau : {0.1, 0.3, 0.5, 0.8}) {
+    const auto m = quinticTimeLaw(tau - h), c = quinticTimeLaw(tau), p = quinticTimeLaw(tau + h);
+    CHECK(c[1] == Approx((p[0] - m[0]) / (2 * h)).epsilon(1e-7));
+    CHECK(c[2] == Approx((p[1] - m[1]) / (2 * h)).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("Waypoint supervisor: references, feed-forward and switch events", "[control][task]") {
+  Pose start;
+  start.p = Vec3(0.1, 0.0, -0.05);
+  start.q = quatFromRpyDeg(Vec3(0, 5, 0));
+  const control::AxisSelection none{};
+  control::WaypointTaskSupervisor sup(twoSegments(), 1.0, start, none);
+  Motion tool;  // unused by the waypoint supervisor
+  // Midpoint of segment 0: halfway (quintic s(1/2) = 1/2).
+  CHECK_FALSE(sup.update(2.0, tool));
+  CHECK((sup.reference().pose.p - (start.p + 0.5 * (Vec3(0.4, -0.2, 0.1) - start.p))).norm() <
+        1e-12);
+  CHECK(sup.reference().wrench[1] == 3.0);
+  CHECK(sup.forceAxes() == none);
+  // Velocity and acceleration feed-forward: the derivatives of pose and velocity.
+  const double h = 1e-5;
+  for (double t : {1.3, 2.0, 2.6}) {
+    control::WaypointTaskSupervisor a(twoSegments(), 1.0, start, none),
+        b(twoSegments(), 1.0, start, none), c(twoSegments(), 1.0, start, none);
+    a.update(t - h, tool);
+    b.update(t, tool);
+    c.update(t + h, tool);
+    const Vec3 v_fd = (c.reference().pose.p - a.reference().pose.p) / (2 * h);
+    const Vec3 w_fd =
+        orientationError(c.reference().pose.q, a.reference().pose.q) / (2 * h);  // small angles
+    const Vec6 acc_fd = (c.reference().twist - a.reference().twist) / (2 * h);
+    INFO("t = " << t);
+    CHECK((b.reference().twist.head<3>() - v_fd).norm() < 1e-8);
+    CHECK((b.reference().twist.tail<3>() - w_fd).norm() < 1e-6);
+    CHECK((b.reference().acceleration - acc_fd).norm() < 1e-6);
+  }
+  // End of segment 0: at the target, at rest; the switch to segment 1 is an event with the
+  // new selection and wrench; segment 1 keeps the position and rotates back to identity.
+  CHECK(sup.update(3.0, tool));
+  CHECK(sup.legIndex() == 1);
+  CHECK(sup.forceAxes()[1]);
+  CHECK(sup.reference().wrench[1] == 7.0);
+  CHECK((sup.reference().pose.p - Vec3(0.4, -0.2, 0.1)).norm() < 1e-12);
+  CHECK(sup.reference().twist.norm() < 1e-12);
+  CHECK_FALSE(sup.update(3.5, tool));
+  CHECK((sup.reference().pose.p - Vec3(0.4, -0.2, 0.1)).norm() < 1e-12);
+  sup.update(10.0, tool);  // after the last segment: holds its end
+  CHECK(std::abs(sup.reference().pose.q.angularDistance(Quat::Identity())) < 1e-12);
+  CHECK(sup.reference().twist.norm() == 0.0);
+}
+
+TEST_CASE("Spring-damper contact law", "[control][environment]") {
+  Pose surface;
+  surface.p = Vec3(0.1, 0.2, 0.3);
+  surface.q = quatFromRpyDeg(Vec3(-45, 10, 0));
+  const Mat3 R = surface.q.toRotationMatrix();
+  control::SpringDamperParameters p;
+  p.stiffness = 1000.0;
+  p.damping = 30.0;
+  auto wrenchC = [&](const control::SpringDamperParameters& q, const Vec3& p_C, const Vec3& v_C) {
+    Vec6 h;
+    control::SpringDamperContact(surface, q).toolWrench(surface.p + R * p_C, R * v_C, h);
+    CHECK(h.tail<3>().norm() == 0.0);
+    return Vec3(R.transpose() * h.head<3>());
+  };
+  // Above the surface: nothing.
+  CHECK(wrenchC(p, Vec3(0.1, -0.01, 0.0), Vec3(1, 1, 1)).norm() == 0.0);
+  // In contact: h_e = (k d + c d') e_y (the tool pushes into the material).
+  Vec3 h = wrenchC(p, Vec3(0.0, 0.004, 0.0), Vec3(0.0, 0.05, 0.0));
+  CHECK(h.y() == Approx(1000.0 * 0.004 + 30.0 * 0.05));
+  CHECK(std::abs(h.x()) + std::abs(h.z()) < 1e-12);
+  // Unilateral: pulling out fast, the surface does not pull.
+  CHECK(wrenchC(p, Vec3(0.0, 0.004, 0.0), Vec3(0.0, -1.0, 0.0)).norm() < 1e-12);
+  // Viscous friction: b v_t on the environment.
+  control::SpringDamperParameters v = p;
+  v.friction = control::FrictionLaw::Viscous;
+  v.viscous_friction = 20.0;
+  h = wrenchC(v, Vec3(0.0, 0.004, 0.0), Vec3(0.1, 0.0, -0.2));
+  CHECK(h.x() == Approx(2.0));
+  CHECK(h.z() == Approx(-4.0));
+  CHECK(h.y() == Approx(4.0));
+  // Regularized Coulomb: mu lambda v_t / sqrt(|v_t|^2 + v_s^2).
+  control::SpringDamperParameters c = p;
+  c.friction = control::FrictionLaw::Coulomb;
+  c.friction_coefficient = 0.3;
+  c.slip_velocity = 0.01;
+  const Vec3 vt(0.03, 0.0, 0.04);
+  h = wrenchC(c, Vec3(0.0, 0.004, 0.0), vt);
+  const double lambda = 4.0;
+  CHECK(h.x() == Approx(0.3 * lambda * 0.03 / std::sqrt(0.05 * 0.05 + 1e-4)));
+  CHECK(h.z() == Approx(0.3 * lambda * 0.04 / std::sqrt(0.05 * 0.05 + 1e-4)));
+}
+
+TEST_CASE("Task fixtures: both plants agree over 0.3 s", "[control][sim][tasks]") {
+  for (const char* name :
+       {"floor_press_2arms.yaml", "wall45_circle_4arms.yaml", "paper_mass_error.yaml"}) {
+    INFO(name);
+    const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture(name));
+    const Recorded a = run(s, PlantKind::Reduced, 0.3);
+    const Recorded b = run(s, PlantKind::Reference, 0.3);
+    REQUIRE(a.result.complete);
+    REQUIRE(b.result.complete);
+    REQUIRE(a.steps.size() == b.steps.size());
+    double dp = 0.0, df = 0.0, f_max = 0.0;
+    for (std::size_t k = 0; k < a.steps.size(); ++k) {
+      dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).norm());
+      df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).norm());
+      f_max = std::max(f_max, a.steps[k].tool_wrench.norm());
+    }
+    CHECK(dp < 1e-6);
+    CHECK(df < 1e-4);
+    CHECK(f_max > 0.1);  // in contact: the comparison covers the contact law
+  }
+}
+
+TEST_CASE("Floor press: acceptance, {C} columns and the contact law in the loop",
+          "[control][sim][tasks]") {
+  const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture("floor_press_2arms.yaml"));
+  REQUIRE(s.task_type == TaskType::Waypoints);
+  REQUIRE(s.environment_type == ContactType::SpringDamper);
+  const Recorded r = run(s, PlantKind::Reduced, -1.0);
+  REQUIRE(r.result.complete);
+  for (const AcceptanceCheck& c : acceptanceChecks(s, r.result)) {
+    INFO(c.name << " = " << c.value << " (limit " << c.limit << ")");
+    CHECK(c.pass);
+  }
+  REQUIRE(r.result.metrics.legs.size() == 5);
+  const Pose& x_WC = s.controller.constraint_frame;
+  const Mat3 R_WC = x_WC.q.toRotationMatrix();
+  const control::SpringDamperParameters& k = s.spring_damper;
+  int pressed = 0;
+  for (const TrajectorySample& row : r.steps) {
+    // {C} columns are the world ones seen from {C}.
+    CHECK((row.tool_position_C - R_WC.transpose() * (row.tool_position - x_WC.p)).norm() < 1e-12);
+    CHECK((row.tool_wrench_C - unrotateSpatial(R_WC, row.tool_wrench)).norm() < 1e-9);
+    CHECK((row.reference_wrench - rotateSpatial(R_WC, row.reference_wrench_C)).norm() < 1e-9);
+    // The floor is z = 0 with {C} y = -Z: ^C y is the depth below the floor.
+    CHECK(row.tool_position_C.y() == Approx(-row.tool_position.z()).margin(1e-12));
+    // The contact law at the recorded tool motion: normal (k d + c d'), viscous friction.
+    const double d = row.tool_position_C.y();
+    const double lambda =
+        d > 0.0 ? std::max(0.0, k.stiffness * d + k.damping * row.tool_twist_C[1]) : 0.0;
+    CHECK(row.tool_wrench_C[1] == Approx(lambda).margin(1e-9));
+    if (d > 0.0) {
+      CHECK(row.tool_wrench_C[0] == Approx(k.viscous_friction * row.tool_twist_C[0]).margin(1e-9));
+      CHECK(row.tool_wrench_C[2] == Approx(k.viscous_friction * row.tool_twist_C[2]).margin(1e-9));
+    }
+    // Pressing segments (from 0.5 s after the switch): 10 N into the floor, world -Z.
+    if (row.t > 1.5 + 0.5) {
+      ++pressed;
+      CHECK(row.force_axes == 2);
+      CHECK(row.tool_wrench_C[1] == Approx(10.0).margin(0.2));
+      CHECK(row.tool_wrench[2] == Approx(-10.0).margin(0.2));
+    }
+  }
+  CHECK(pressed > 5000);
+  // The path: the tool reached the square's corners in {C} (x = 0.2 m, then z = 0.2 m).
+  const TrajectorySample& end = r.steps.back();
+  CHECK(end.tool_position_C.x() == Approx(0.2).margin(s.acceptance.path_tolerance));
+  CHECK(end.tool_position_C.z() == Approx(0.2).margin(s.acceptance.path_tolerance));
+  CHECK(end.tool_position.y() == Approx(0.2).margin(s.acceptance.path_tolerance));  // ^C z = Y
+}
+
+TEST_CASE("Wall at 45 degrees, 4 arms, circle: acceptance", "[control][sim][tasks]") {
+  const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture("wall45_circle_4arms.yaml"));
+  const Recorded r = run(s, PlantKind::Reduced, -1.0);
+  REQUIRE(r.result.complete);
+  for (const AcceptanceCheck& c : acceptanceChecks(s, r.result)) {
+    INFO(c.name << " = " << c.value << " (limit " << c.limit << ")");
+    CHECK(c.pass);
+  }
+  // On the circle (radius 0.1 m about (-0.1, *, 0) in {C}) at every segment end.
+  double worst = 0.0;
+  for (const TrajectorySample& row : r.steps) {
+    if (row.t < 1.0) continue;
+    const double dt = std::fmod(row.t - 1.0 + 1e-9, 0.5);
+    if (dt > 2e-9) continue;
+    const double rho = std::hypot(row.tool_position_C.x() + 0.1, row.tool_position_C.z());
+    worst = std::max(worst, std::abs(rho - 0.1));
+  }
+  CHECK(worst < s.acceptance.path_tolerance);
+  CHECK(r.steps.back().tool_wrench_C[1] == Approx(5.0).margin(0.1));
+}
+
+TEST_CASE("Paper case with a 10 % mass error in the controller's model", "[control][sim][tasks]") {
+  const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture("paper_mass_error.yaml"));
+  REQUIRE(s.controller_model);
+  CHECK(s.controller_model->object.mass == 11.0);
+  CHECK(s.model.object.mass == 10.0);
+  CHECK(s.controllerModel().arms[1].grasp.p == s.model.arms[1].grasp.p);
+  const Recorded r = run(s, PlantKind::Reduced, 30.0);
+  REQUIRE(r.result.complete);
+  for (const AcceptanceCheck& c : acceptanceChecks(s, r.result)) {
+    INFO(c.name << " = " << c.value << " (limit " << c.limit << ")");
+    CHECK(c.pass);
+  }
+  // The error is felt: the run differs from the exact model's.
+  ClosedLoopScenario exact = s;
+  exact.controller_model.reset();
+  const Recorded e = run(exact, PlantKind::Reduced, 3.0);
+  double diff = 0.0;
+  for (std::size_t k = 0; k < e.steps.size(); ++k)
+    diff = std::max(diff, (e.steps[k].tool_position - r.steps[k].tool_position).norm());
+  CHECK(diff > 1e-6);
+}
+
+TEST_CASE("Bad task, contact and controller_model input is refused naming the key",
+          "[control][scenario][tasks]") {
+  auto refused = [](const std::string& path, const std::string& key) {
+    try {
+      loadClosedLoopScenario(path);
+    } catch (const io::InputError& e) {
+      INFO(e.what());
+      CHECK(e.file() == path);
+      CHECK(std::string(e.what()).find(key) != std::string::npos);
+      return true;
+    }
+    return false;
+  };
+  const char* floor = "floor_press_2arms.yaml";
+  CHECK(refused(variant(floor, "type: waypoints", "type: spiral"), "task.type"));
+  CHECK(refused(variant(floor, "type: spring_damper", "type: jelly"), "environment.type"));
+  CHECK(refused(variant(floor, "{duration: 1.0, position: [0, 0.0005, 0]}",
+                        "{duration: 0, position: [0, 0.0005, 0]}"),
+                "task.segments[0].duration"));
+  CHECK(refused(variant(floor, "{duration: 1.0, position: [0, 0.0005, 0]}",
+                        "{duration: -1, position: [0, 0.0005, 0]}"),
+                "task.segments[0].duration"));
+  CHECK(refused(variant(floor, "  segments:", "  segments: []\n  old_segments:"), "task"));
+  CHECK(refused(variant(floor, "  stiffness: 2000.0", "  stiffness: -2000.0"),
+                "environment.stiffness"));
+  CHECK(refused(variant(floor, "  damping: 40.0 ", "  damping: -1 "), "environment.damping"));
+  CHECK(refused(variant(floor, "  viscous_friction: 20.0", "  friction_coefficient: 0.2"),
+                "environment"));
+  const char* paper = "paper_mass_error.yaml";
+  CHECK(refused(variant(paper, "  object: {mass: 11.0}", "  object: {mass: 11.0, volume: 2}"),
+                "controller_model.object"));
+  CHECK(refused(variant(paper, "  object: {mass: 11.0}", "  objects: {mass: 11.0}"),
+                "controller_model"));
+  CHECK(refused(variant(paper, "  object: {mass: 11.0}", "  object: {mass: -11.0}"),
+                "controller_model.object.mass"));
+  CHECK(refused(variant(paper, "  object: {mass: 11.0}", "  arms: [{}, {}]"),
+                "controller_model.arms"));
+  // Each arm entry may override a part: the rest stays the plant's.
+  const ClosedLoopScenario ok = loadClosedLoopScenario(
+      variant(paper, "  object: {mass: 11.0}", "  arms: [{}, {impedance: {mass: 1.5}}, {}]"));
+  REQUIRE(ok.controller_model);
+  CHECK(ok.controller_model->arms[1].mass == 1.5);
+  CHECK(ok.controller_model->arms[1].damping == ok.model.arms[1].damping);
+  CHECK(ok.controller_model->object.mass == ok.model.object.mass);
+}
+
+TEST_CASE("Sanity warnings", "[control][scenario][tasks]") {
+  const ClosedLoopScenario floor = loadClosedLoopScenario(taskFixture("floor_press_2arms.yaml"));
+  const auto w = sanityWarnings(floor);
+  REQUIRE(w.size() == 1);  // the tool starts 5 mm above the floor
+  CHECK_THAT(w[0], Catch::Matchers::Contains("outside the material"));
+  const ClosedLoopScenario paper =
+      loadClosedLoopScenario(sourceRoot() + "/fixtures/paper_peeling.yaml");
+  CHECK(sanityWarnings(paper).empty());
+  ClosedLoopScenario turned = paper;
+  turned.task.orientation = quatFromRpyDeg(Vec3(0, 0, 90));
+  turned.controller.hic.force_axis[1] = true;
+  const auto t = sanityWarnings(turned);
+  REQUIRE(t.size() == 2);
+  CHECK_THAT(t[0], Catch::Matchers::Contains("task.rpy_deg"));
+  CHECK_THAT(t[1], Catch::Matchers::Contains("force axis y"));
+}
