@@ -187,13 +187,16 @@ TEST_CASE("Spring-damper contact law", "[control][environment]") {
   CHECK(h.z() == Approx(0.3 * lambda * 0.04 / std::sqrt(0.05 * 0.05 + 1e-4)));
 }
 
-TEST_CASE("Task fixtures: both plants agree over 0.3 s", "[control][sim][tasks]") {
-  for (const char* name :
-       {"floor_press_2arms.yaml", "wall45_circle_4arms.yaml", "paper_mass_error.yaml"}) {
+TEST_CASE("Task fixtures: both plants agree", "[control][sim][tasks]") {
+  // Long enough to cover contact (the floor: the approach, touch-down and the force switch).
+  const std::vector<std::pair<const char*, double>> cases = {
+      {"floor_press_2arms.yaml", 1.5}, {"wall45_circle_4arms.yaml", 1.2},
+      {"paper_mass_error.yaml", 0.3}};
+  for (const auto& [name, duration] : cases) {
     INFO(name);
     const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture(name));
-    const Recorded a = run(s, PlantKind::Reduced, 0.3);
-    const Recorded b = run(s, PlantKind::Reference, 0.3);
+    const Recorded a = run(s, PlantKind::Reduced, duration);
+    const Recorded b = run(s, PlantKind::Reference, duration);
     REQUIRE(a.result.complete);
     REQUIRE(b.result.complete);
     REQUIRE(a.steps.size() == b.steps.size());
