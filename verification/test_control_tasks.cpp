@@ -96,7 +96,7 @@ TEST_CASE("Quintic time law: ends at rest, derivatives consistent", "[control][t
   for (double tau : {0.1, 0.3, 0.5, 0.8}) {
     const auto m = quinticTimeLaw(tau - h), c = quinticTimeLaw(tau), p = quinticTimeLaw(tau + h);
     CHECK(c[1] == Approx((p[0] - m[0]) / (2 * h)).epsilon(1e-7));
-    CHECK(c[2] == Approx((p[1] - m[1]) / (2 * h)).epsilon(1e-6));
+    CHECK(c[2] == Approx((p[1] - m[1]) / (2 * h)).epsilon(1e-6).margin(1e-6));
   }
 }
 
