@@ -189,9 +189,9 @@ TEST_CASE("Spring-damper contact law", "[control][environment]") {
 
 TEST_CASE("Task fixtures: both plants agree", "[control][sim][tasks]") {
   // Long enough to cover contact (the floor: the approach, touch-down and the force switch).
-  const std::vector<std::pair<const char*, double>> cases = {
-      {"floor_press_2arms.yaml", 1.5}, {"wall45_circle_4arms.yaml", 1.2},
-      {"paper_mass_error.yaml", 0.3}};
+  const std::vector<std::pair<const char*, double>> cases = {{"floor_press_2arms.yaml", 1.5},
+                                                             {"wall45_circle_4arms.yaml", 1.2},
+                                                             {"paper_mass_error.yaml", 0.3}};
   for (const auto& [name, duration] : cases) {
     INFO(name);
     const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture(name));

@@ -9,9 +9,16 @@
 //                                         # diagonal entries of W_i; optional otherwise)
 //     hic: {force_axes: [6 bools], mass: [6], damping: [6], stiffness: [6]}   # axes of {C}
 //   environment:
+//     type: peeling (optional, the default) | spring_damper
 //     surface: {position: [..], rpy_deg: [..]}     # {C} in {W} (Eq. 35)
-//     force_coefficient, torque_coefficient, normal_coefficient (optional, 0)
-//   task: {plunge_duration, depth, rpy_deg (optional), force, x_min, x_max, z_step}
+//     peeling: force_coefficient, torque_coefficient, normal_coefficient (optional, 0)
+//     spring_damper: stiffness, damping, friction (none | viscous | coulomb, optional),
+//                    viscous_friction | friction_coefficient, slip_velocity (optional)
+//   task:
+//     type: raster (optional, the default) | waypoints
+//     raster: {plunge_duration, depth, rpy_deg (optional), force, x_min, x_max, z_step}
+//     waypoints: segments: [{duration, position, rpy_deg | orientation, wrench, force_axes}]
+//   controller_model: (optional; read by io::loadScenario)
 //   simulation:
 //     duration, output_rate, constraint_tolerance,
 //     initial_state: {position, orientation | rpy_deg, velocity, angular_velocity},
@@ -20,6 +27,7 @@
 //     acceptance: {settling_band, settling_time, overshoot, force_window, force_tolerance,
 //                  path_tolerance}
 //   noise: {enabled, seed, sample_time, sensor_power, disturbance_power}  # powers: 1 or 6 numbers
+// docs/scenario.md describes every key (unit, default, frame).
 #pragma once
 
 #include "coop/io/scenario.hpp"
