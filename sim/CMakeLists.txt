@@ -9,5 +9,5 @@ add_library(coop::sim ALIAS coop_sim)
 target_include_directories(coop_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(coop_sim PUBLIC coop_control coop_io nlohmann_json::nlohmann_json
-                               PUBLIC Boost::headers PRIVATE coop_reference)
+                               Boost::headers coop_reference)
 set_target_properties(coop_sim PROPERTIES EXPORT_NAME sim)
