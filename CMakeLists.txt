@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(coop VERSION 0.1.0 LANGUAGES CXX)
+project(coop VERSION 0.2.0 LANGUAGES CXX)
 
 # Release by default: the suite's tolerances and the benchmarks assume an optimized build.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -22,12 +22,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_compile_options(-Wall -Wextra)
 
-# Code generation for the build machine's CPU (AVX2/AVX-512, FMA) for every coop target: the
-# reduced model's evaluation (benchmarks/bench_model.cpp, BM_ForwardDynamics) is about 1.5x
-# faster with it on the project's machines. The binaries then need that CPU (CI runs on the
-# same machine kind), and valgrind 3.19 cannot run AVX-512 code: configure with
-# -DCOOP_NATIVE=OFF for portable binaries or for valgrind. All of coop's targets get the same
-# flag, so the Eigen types' alignment (which depends on it) is the same in every target.
+# Code generation for the build machine's CPU (AVX2/AVX-512, FMA) for coop's own targets: the
+# reduced model's evaluation is markedly faster with it (docs/install.md). The binaries then
+# need that CPU (CI runs on the same machine kind), and valgrind 3.19 cannot run AVX-512 code:
+# configure with -DCOOP_NATIVE=OFF for portable binaries or for valgrind. The flag is not part
+# of any target's interface: consumers choose their own -march, and the Eigen layout that would
+# depend on it is pinned by coop::model's PUBLIC definitions (model/CMakeLists.txt).
 option(COOP_NATIVE "Compile coop's targets with -march=native" ON)
 if(COOP_NATIVE)
   add_compile_options(-march=native)
@@ -39,6 +39,26 @@ if(COOP_NATIVE)
 endif()
 
 include(GNUInstallDirs)
+# Installed executables and shared libraries find coop's shared libraries in <prefix>/lib.
+if(NOT DEFINED CMAKE_INSTALL_RPATH)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
+# The data-dir convention: the build tree has its data where an installed prefix has it,
+# <build>/share/coop/fixtures (a link to the source fixtures/; installed: a copy).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/coop)
+if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/coop/fixtures AND NOT IS_SYMLINK ${CMAKE_BINARY_DIR}/share/coop/fixtures)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/fixtures ${CMAKE_BINARY_DIR}/share/coop/fixtures SYMBOLIC)
+endif()
+
+# The git revision at configure time (`coop --version`, the verification report's fallback):
+# reconfigure to refresh; "unknown" outside a git checkout.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE COOP_CONFIGURE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE coop_git_result)
+if(NOT coop_git_result EQUAL 0 OR COOP_CONFIGURE_GIT_REVISION STREQUAL "")
+  set(COOP_CONFIGURE_GIT_REVISION "unknown")
+endif()
 
 # Layers, bottom up, one folder and one target each (docs/design.md): model (Eigen only) <-
 # control (the controller; Eigen + model) and io (scenario files; yaml-cpp + model) <-
@@ -73,6 +93,9 @@ if(COOP_BUILD_TESTS)
   add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DCOOP_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                                ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)
 endif()
+
+include(cmake/install.cmake)
+include(cmake/docs.cmake)
 
 if(COOP_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)

@@ -8,3 +8,7 @@ target_link_libraries(coop PRIVATE coop_verification coop_sim coop_io coop_refer
                                    CLI11::CLI11 nlohmann_json::nlohmann_json)
 # A predictable place: <build>/coop.
 set_target_properties(coop PROPERTIES OUTPUT_NAME coop RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# `coop --version`: the project version and the git revision at configure time (top level).
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             COOP_VERSION="${PROJECT_VERSION}" COOP_GIT_REVISION="${COOP_CONFIGURE_GIT_REVISION}")

@@ -5,8 +5,10 @@
 
 add_library(coop_test_support STATIC support/random_system.cpp support/newton_euler.cpp
                                      support/finite_differences.cpp)
-target_include_directories(coop_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(coop_test_support PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/support>)
 target_link_libraries(coop_test_support PUBLIC coop_model)
+# Linked into coop_verification, which may be a shared library (BUILD_SHARED_LIBS).
+set_target_properties(coop_test_support PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME test_support)
 
 # coop_verification (coop::verification): the check framework, the report writers and the checks
 # behind `coop verify` and `coop golden` (verification/lib). The Catch2 suite verify_tests
@@ -16,19 +18,14 @@ if(TRUE)
   add_library(coop_verification ${coop_verification_sources})
   add_library(coop::verification ALIAS coop_verification)
   set_target_properties(coop_verification PROPERTIES EXPORT_NAME verification)
-  target_include_directories(coop_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
-  target_link_libraries(coop_verification PUBLIC coop_sim coop_reference coop_test_support)
-  # The git revision at configure time: the report's fallback when git is not available at run
-  # time (read-only command).
-  execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE coop_configure_git_revision OUTPUT_STRIP_TRAILING_WHITESPACE
-                  ERROR_QUIET RESULT_VARIABLE coop_git_result)
-  if(NOT coop_git_result EQUAL 0)
-    set(coop_configure_git_revision "unknown")
-  endif()
+  target_include_directories(coop_verification
+                             PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/lib/include>
+                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  # The support code is an implementation detail: none of the public headers include it.
+  target_link_libraries(coop_verification PUBLIC coop_sim coop_reference PRIVATE coop_test_support)
   target_compile_definitions(
     coop_verification PRIVATE COOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-                              COOP_GIT_REVISION="${coop_configure_git_revision}"
+                              COOP_GIT_REVISION="${COOP_CONFIGURE_GIT_REVISION}"
                               COOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -276,3 +276,27 @@ TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed 
   CHECK(changed.out.find("ABOVE TOLERANCE") != std::string::npos);
   CHECK(changed.err.find("differ by more than their tolerance") != std::string::npos);
 }
+
+TEST_CASE("CLI: coop --version prints the version and the configure-time revision", "[io][cli]") {
+  const CommandResult run = runCoop("--version");
+  CHECK(run.exit_code == 0);
+  CHECK(run.err.empty());
+  CHECK(countLines(run.out) == 1);
+  CHECK_THAT(run.out, Catch::Matchers::Matches("coop [0-9]+\\.[0-9]+\\.[0-9]+ \\(revision "
+                                               "([0-9a-f]{4,40}|unknown)\\)\n"));
+}
+
+TEST_CASE("CLI: an unknown subcommand is named with the nearest one, exit 2",
+          "[io][cli][bad-input]") {
+  const std::pair<const char*, const char*> cases[] = {
+      {"evl", "eval"}, {"simualte", "simulate"}, {"golde", "golden"}, {"verfy", "verify"}};
+  for (const auto& [given, nearest] : cases) {
+    const CommandResult run = runCoop(std::string(given) + " " + shellQuoted(paperScenarioPath()));
+    INFO(given);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK(run.err == "coop: error: unknown subcommand '" + std::string(given) +
+                         "'; did you mean '" + nearest + "'?\n");
+  }
+}

@@ -10,8 +10,8 @@
 #include "coop/model/cooperative.hpp"
 #include "coop/model/grasp.hpp"
 #include "coop/reference/reference_model.hpp"
+#include "coop/verification/reference_results.hpp"
 #include "random_system.hpp"
-#include "reference_results.hpp"
 #include "reference_systems.hpp"
 
 using namespace coop;

@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "coop/verification/printed_equations.hpp"
-#include "reference_results.hpp"
+#include "coop/verification/reference_results.hpp"
 
 using namespace coop::verification;
 

@@ -11,9 +11,9 @@
 #include "coop/model/cooperative.hpp"
 #include "coop/model/grasp.hpp"
 #include "coop/reference/reference_simulator.hpp"
+#include "coop/verification/reference_results.hpp"
 #include "random_system.hpp"
 #include "reference_reduced_integrator.hpp"
-#include "reference_results.hpp"
 #include "reference_systems.hpp"
 
 using namespace coop;

@@ -14,7 +14,9 @@ namespace coop::control {
 /// Standard normal numbers from mt19937_64 by the Box-Muller transform (both outputs used).
 class GaussianSource {
  public:
+  /// The generator for (seed, stream): distinct streams of one seed are independent sequences.
   explicit GaussianSource(std::uint64_t seed, std::uint64_t stream);
+  /// The next standard normal number.
   double next();
 
  private:
@@ -28,10 +30,13 @@ class GaussianSource {
 /// (channels 0..5 within each k), so the sequence depends on the seed and stream only.
 class BandLimitedWhiteNoise {
  public:
+  /// Noise of power spectral density `power` (6, per channel, >= 0) held for `sample_time`
+  /// Ts > 0 [s], drawn from GaussianSource(seed, stream).
   BandLimitedWhiteNoise(const Vec6& power, double sample_time, std::uint64_t seed,
                         std::uint64_t stream);
   /// The held value at time t >= 0. Times must not decrease between calls.
   const Vec6& at(double t);
+  /// Ts [s].
   double sampleTime() const { return sample_time_; }
 
  private:

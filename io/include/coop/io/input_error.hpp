@@ -16,10 +16,14 @@ namespace coop::io {
 /// what() is `FILE: KEY: REASON` (`FILE: REASON` when the key is empty), always one line.
 class InputError : public std::runtime_error {
  public:
+  /// The error for `key` of `file` (key empty: the file as a whole) and why.
   InputError(std::string file, std::string key, std::string reason);
 
+  /// The path as the user gave it.
   const std::string& file() const { return file_; }
+  /// The dotted key path of the offending entry (empty: the whole file).
   const std::string& key() const { return key_; }
+  /// What is wrong, and what is expected.
   const std::string& reason() const { return reason_; }
 
  private:

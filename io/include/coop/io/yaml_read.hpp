@@ -30,19 +30,23 @@ namespace coop::io {
 /// every reader can name both when it refuses the value.
 class YamlValue {
  public:
+  /// `node`, found in `file` at the dotted key path `key`.
   YamlValue(YAML::Node node, std::string file, std::string key);
 
+  /// The yaml-cpp node.
   const YAML::Node& node() const { return node_; }
+  /// The file it was read from, as the user gave it.
   const std::string& file() const { return file_; }
+  /// Its dotted key path (empty for the document).
   const std::string& key() const { return key_; }
 
   /// Throws InputError(file, key, reason) for this value.
   [[noreturn]] void fail(const std::string& reason) const;
 
-  bool isMap() const { return node_.IsMap(); }
-  bool isSequence() const { return node_.IsSequence(); }
-  bool isScalar() const { return node_.IsScalar(); }
-  bool isNull() const { return node_.IsNull(); }
+  bool isMap() const { return node_.IsMap(); }            ///< a map of `key: value` entries
+  bool isSequence() const { return node_.IsSequence(); }  ///< a list
+  bool isScalar() const { return node_.IsScalar(); }      ///< a number, string or boolean
+  bool isNull() const { return node_.IsNull(); }          ///< `~`, `null` or nothing
 
   /// Refuses anything but a map (`key: value` entries) and maps with a key given twice.
   void requireMap() const;
@@ -57,7 +61,9 @@ class YamlValue {
   /// Map entry `name` (requireMap implied): whether it is present, the entry (refused as a
   /// missing key when absent), or the entry if present.
   bool has(const std::string& name) const;
+  /// Map entry `name`; refused as a missing key when absent (requireMap implied).
   YamlValue at(const std::string& name) const;
+  /// Map entry `name` if present (requireMap implied).
   std::optional<YamlValue> find(const std::string& name) const;
   /// List entry `index` (requireSequence implied; refused when out of range).
   YamlValue at(std::size_t index) const;
@@ -68,6 +74,7 @@ class YamlValue {
 
   /// Key path of map entry `name` / list entry `index` below this value.
   std::string childKey(const std::string& name) const;
+  /// Key path of list entry `index` below this value: `key[index]`.
   std::string childKey(std::size_t index) const;
 
  private:

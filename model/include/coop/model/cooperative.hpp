@@ -40,7 +40,7 @@ namespace coop {
 
 /// Parameters of arm i (Eq. 7), immutable.
 struct ArmParameters {
-  std::string name;
+  std::string name;                   ///< unique, for files and messages (scenario order)
   Pose grasp;                         ///< ^O x_i: EE frame {X_i} in the object frame {O}
   double mass = 1.0;                  ///< m_i [kg]
   Mat3 inertia = Mat3::Identity();    ///< J_i [kg m^2] about the EE origin, in {X_i}
@@ -59,10 +59,11 @@ struct ObjectParameters {
 
 /// The cooperative system's parameters. Construct with makeCooperativeModel, which validates.
 struct CooperativeModel {
-  ObjectParameters object;
-  std::vector<ArmParameters> arms;
+  ObjectParameters object;               ///< the carried object
+  std::vector<ArmParameters> arms;       ///< the N >= 1 arms, in scenario order
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  ///< g [m/s^2], world
 
+  /// N, the number of arms.
   int numArms() const { return static_cast<int>(arms.size()); }
 };
 
@@ -82,12 +83,13 @@ bool isSymmetric(const Mat3& m);
 
 /// Object state: pose of {O} (COM) in {W} and twist [v; w] of the COM (world).
 struct ObjectState {
-  Pose pose;
-  Vec6 twist = Vec6::Zero();
+  Pose pose;                  ///< x_o: p_o (COM, world) and q_o (R_WO)
+  Vec6 twist = Vec6::Zero();  ///< xd_o = [v; w]: COM velocity and angular velocity (world)
 };
 
 /// Inputs of Eq. 13 for one evaluation. Sized for N arms by the constructor; reuse it.
 struct CooperativeInput {
+  /// Inputs for `num_arms` arms, all wrenches zero and the desired motion at rest at the origin.
   explicit CooperativeInput(int num_arms = 0)
       : arm_wrenches(num_arms, Vec6::Zero()), arm_disturbances(num_arms, Vec6::Zero()) {}
 
@@ -132,14 +134,18 @@ struct ArmConstants {
   bool isotropic_stiffness = false;      ///< k_i = stiffness I
   bool isotropic_rot_damping = false;    ///< delta_i = rot_damping I
   bool isotropic_rot_stiffness = false;  ///< kappa_i = rot_stiffness I
-  double inertia = 0.0, damping = 0.0, stiffness = 0.0, rot_damping = 0.0, rot_stiffness = 0.0;
+  double inertia = 0.0;                  ///< the scalar of J_i when isotropic_inertia
+  double damping = 0.0;                  ///< the scalar of d_i when isotropic_damping
+  double stiffness = 0.0;                ///< the scalar of k_i when isotropic_stiffness
+  double rot_damping = 0.0;              ///< the scalar of delta_i when isotropic_rot_damping
+  double rot_stiffness = 0.0;            ///< the scalar of kappa_i when isotropic_rot_stiffness
 };
 
 /// Per-model constants of the whole system (CooperativeData's constructor). Sums "over the
 /// isotropic arms" run over the arms whose parameter is a scalar multiple of I; the others are
 /// added arm by arm in each evaluation.
 struct ModelConstants {
-  std::vector<ArmConstants> arms;
+  std::vector<ArmConstants> arms;            ///< per arm, in the model's order
   double total_mass = 0.0;                   ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
   Vec3 mass_moment_O = Vec3::Zero();         ///< sum m_i ^O p_oi
   Mat3 mass_second_moment_O = Mat3::Zero();  ///< sum m_i ^O p_oi ^O p_oi^T
@@ -157,7 +163,7 @@ struct ModelConstants {
   Mat3 stiffness_sum = Mat3::Zero();       ///< sum k_i (K11, Eq. 17)
   Mat3 rot_stiffness_sum = Mat3::Zero();   ///< sum kappa_i (K22)
   bool isotropic_object_inertia = false;   ///< J_o = object_inertia I
-  double object_inertia = 0.0;
+  double object_inertia = 0.0;             ///< the scalar of J_o when isotropic_object_inertia
 };
 
 /// H^-1 (Eq. 14) without a factorization per evaluation. H is a congruence of a constant:
@@ -179,9 +185,11 @@ struct InertiaInverse {
 /// per-model constants (`constants`): use it only with the model it was constructed from (or
 /// an identical copy), and construct a new one when the parameters change.
 struct CooperativeData {
+  /// Sizes every buffer for model.numArms() and derives `constants` (the only allocation).
+  /// @pre `model` was validated by makeCooperativeModel.
   explicit CooperativeData(const CooperativeModel& model);
 
-  std::vector<ArmData> arms;
+  std::vector<ArmData> arms;               ///< per arm (N), in the model's order
   ModelConstants constants;                ///< derived from the model once, by the constructor
   Mat3 R_WO = Mat3::Identity();            ///< object orientation
   Mat3 R_WOd = Mat3::Identity();           ///< desired object orientation
@@ -214,6 +222,8 @@ struct CooperativeData {
 /// x_o - x_o^d, the grasp points p_oi and p_oi^d (Eq. 8, relative to the COM, world) and the
 /// mass moment b = sum m_i p_oi, all in world components. Must run before the other
 /// algorithms.
+/// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
+/// sized for model.numArms().
 void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input);
 
@@ -221,11 +231,14 @@ void computeArmKinematics(const CooperativeModel& model, CooperativeData& data,
 /// J_i and J_o in world components, the per-arm spring wrench K_i (x_i^d - x_i), velocity bias
 /// and gyroscopic term, and F_i of Eq. 7. Needs computeArmKinematics. Not needed for the
 /// object's acceleration (forwardAcceleration leaves it out); computeGraspWrenches needs it.
+/// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
+/// sized for model.numArms(); computeArmKinematics ran at the same state and input.
 void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
                        const ObjectState& state, const CooperativeInput& input);
 
 /// Eq. 14: H = H_o + sum_i A_i^T M_i A_i with A_i = [I, S_pi^T; 0, I], M_i = diag(m_i, J_i^W),
 /// S_pi = S(p_oi).
+/// @pre computeArmKinematics ran (data.R_WO, data.arms[i].p_oi).
 void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data);
 
 /// Christoffel-consistent C (Eq. 15 corrected): sum_i A_i^T M_i Adot_i, built with
@@ -233,37 +246,46 @@ void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data);
 /// (1/2)(S(w) J^W - J^W S(w) - S(J^W w)). C xd equals the exact velocity-product wrench
 /// (including the gyroscopic w x J_i w of anisotropic J_i) and Hdot - 2C is skew-symmetric.
 /// Equal to rotC(H22) (see the .cpp). Needs computeInertiaMatrix (reads H22 from data.H).
+/// @pre computeInertiaMatrix ran at the same state.
 void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state);
 
 /// Eq. 15 as printed, with C_o22 = S(w) J_o^W (the object's gyroscopic term) and no J_i term.
 /// C xd is right for isotropic J_i; Hdot - 2C is not skew-symmetric. Needs
 /// computeArmKinematics.
+/// @pre computeArmKinematics ran at the same state.
 void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
                                     const ObjectState& state);
 
 /// Eq. 16: D = sum_i A_i^T diag(d_i, delta_i) A_i.
+/// @pre computeArmKinematics ran.
 void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data);
 
 /// Eq. 17: K = [sum k_i, 0; sum S_pi k_i, sum kappa_i] (not symmetric).
+/// @pre computeArmKinematics ran.
 void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data);
 
 /// Eq. 18-21, h_g and J_e^T h_e: the input wrenches of Eq. 13. h_r (Eq. 19) is evaluated with
 /// the orientation part of x_oi - x_oi^d taken as e(q_i, q_i^d) - e(q_o, q_o^d), which is zero
 /// for desired EE poses that follow from the rigid grasp: the rotational stiffness is all in
 /// K (Eq. 17) and h_r has no orientation part.
+/// @pre computeArmMotions ran at the same state and input.
 void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input);
 
 /// Every term of Eq. 13 (H, C, D, K, h_x^d, h_r, h_o^d, h~_x, h_g, J_e^T h_e) and the arms'
 /// motions (computeArmMotions). Does not compute C_as_printed (see
 /// computeCoriolisMatrixAsPrinted).
+/// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
+/// sized for model.numArms().
 void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
                          const ObjectState& state, const CooperativeInput& input);
 
 /// One model evaluation: H, C, D, K and the input wrenches of Eq. 13 (all of
 /// computeReducedModel but the arms' motions), then Eq. 13 solved for xdd_o
 /// (data.acceleration, returned). What an integrator needs; the benchmark's evaluation.
+/// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
+/// sized for model.numArms().
 const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
                                 const ObjectState& state, const CooperativeInput& input);
 
@@ -275,21 +297,27 @@ const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& 
 /// summed (one cross product per arm), not term by term. Fills the kinematics of
 /// computeArmKinematics and data.acceleration; leaves H, C, D, K and computeInputWrenches'
 /// separate terms as they were.
+/// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
+/// sized for model.numArms().
 const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, CooperativeData& data,
                                           const ObjectState& state, const CooperativeInput& input);
 
 /// Forward dynamics: computeReducedModel, then solve Eq. 13 for xdd_o (data.acceleration) and
 /// the grasp wrenches h_i of Eq. 38 (data.arms[i].grasp_wrench). Returns data.acceleration,
 /// equal to forwardAcceleration's.
+/// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
+/// sized for model.numArms().
 const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input);
 
 /// Grasp wrenches h_i (Eq. 38) for a given object acceleration (after computeReducedModel).
+/// @pre computeReducedModel ran at `state`; `acceleration` (6, [a_COM; alpha], world).
 void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const Vec6& acceleration);
 
 /// Eq. 27 as printed: V = 1/2 xd^T H xd + 1/2 (x_o - x_o^d)^T K (x_o - x_o^d) + x_o^T h_g,
 /// with x_o - x_o^d = data.pose_error and x_o^T h_g = p_o . f_g. Needs computeReducedModel.
+/// @pre computeReducedModel ran at `state` (reads H, K, h_g and the pose error).
 double computeStorageFunction(const CooperativeModel& model, CooperativeData& data,
                               const ObjectState& state);
 

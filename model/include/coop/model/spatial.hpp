@@ -14,6 +14,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "coop/model/abi.hpp"
+
 namespace coop {
 
 using Vec3 = Eigen::Vector3d;
@@ -26,16 +28,16 @@ using Quat = Eigen::Quaterniond;
 /// Pose x_AB = [p_AB; q_AB] of frame {B} in frame {A}: origin position (3, in {A}) and
 /// orientation (unit quaternion, R_AB maps {B} components to {A} components).
 struct Pose {
-  Vec3 p = Vec3::Zero();
-  Quat q = Quat::Identity();
+  Vec3 p = Vec3::Zero();      ///< p_AB: origin of {B} (3, {A} components) [m]
+  Quat q = Quat::Identity();  ///< q_AB: orientation of {B} in {A} (unit)
 };
 
 /// Motion of a frame: its pose, twist [v; w] (6) and acceleration [a; alpha] (6), all of the
 /// frame origin and in the components of the frame the pose is measured in.
 struct Motion {
-  Pose pose;
-  Vec6 twist = Vec6::Zero();
-  Vec6 acceleration = Vec6::Zero();
+  Pose pose;                         ///< x: the frame's pose
+  Vec6 twist = Vec6::Zero();         ///< xd = [v; w] of the origin (6) [m/s, rad/s]
+  Vec6 acceleration = Vec6::Zero();  ///< xdd = [a; alpha] of the origin (6) [m/s^2, rad/s^2]
 };
 
 /// Cross-product matrix: skew(a) * b == a.cross(b).  The paper's S_p (Eq. 14-21).

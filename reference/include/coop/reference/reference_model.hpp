@@ -49,7 +49,7 @@ struct ReferenceEvaluation {
   std::vector<Vec6> impedance_wrenches;
   /// EE body accelerations [a of the EE origin; alpha] (world), from Simbody.
   std::vector<Vec6> end_effector_accelerations;
-  ReferenceConstraintErrors constraint_errors;
+  ReferenceConstraintErrors constraint_errors;  ///< weld errors, position and velocity apart
   /// max(position, velocity) constraint error: the quantity the integrator projects.
   double constraint_error = 0.0;
   /// Total power of the weld constraint forces (sum over welds); zero for non-working
@@ -63,11 +63,14 @@ class ReferenceModel {
   /// Builds the Simbody system for `model` (validated by makeCooperativeModel).
   explicit ReferenceModel(const CooperativeModel& model);
   ~ReferenceModel();
+  /// Moves the Simbody system (the source is left empty).
   ReferenceModel(ReferenceModel&&) noexcept;
+  /// Moves the Simbody system (the source is left empty).
   ReferenceModel& operator=(ReferenceModel&&) noexcept;
   ReferenceModel(const ReferenceModel&) = delete;
   ReferenceModel& operator=(const ReferenceModel&) = delete;
 
+  /// The model the system was built from (a copy).
   const CooperativeModel& model() const;
 
   /// Forward dynamics at (state, input): places the object at `state`, each EE body on its

@@ -22,11 +22,11 @@ struct ReferenceIntegratorOptions {
 
 /// Integrator counters since initialize().
 struct ReferenceIntegratorStatistics {
-  long steps_taken = 0;
-  long steps_attempted = 0;
-  long projections = 0;
-  long realizations = 0;
-  long error_test_failures = 0;
+  long steps_taken = 0;          ///< integrator steps accepted
+  long steps_attempted = 0;      ///< integrator steps tried (accepted and rejected)
+  long projections = 0;          ///< projections onto the weld constraint manifold
+  long realizations = 0;         ///< Simbody realizations (derivative evaluations)
+  long error_test_failures = 0;  ///< steps rejected by the local error test
 };
 
 /// Integrates the reference plant. Inputs come from the InputFunction, evaluated at every
@@ -36,15 +36,22 @@ struct ReferenceIntegratorStatistics {
 /// (a zero-order-held controller output) without spoiling the error control.
 class ReferenceSimulator {
  public:
+  /// Builds the Simbody closed chain for `model` (object, N EE bodies, N welds, the impedance
+  /// forces of Eq. 7) and its integrator.
+  /// @pre `model` was validated by makeCooperativeModel.
   ReferenceSimulator(const CooperativeModel& model,
                      const ReferenceIntegratorOptions& options = ReferenceIntegratorOptions());
   ~ReferenceSimulator();
+  /// Moves the Simbody system (the source is left empty).
   ReferenceSimulator(ReferenceSimulator&&) noexcept;
+  /// Moves the Simbody system (the source is left empty).
   ReferenceSimulator& operator=(ReferenceSimulator&&) noexcept;
   ReferenceSimulator(const ReferenceSimulator&) = delete;
   ReferenceSimulator& operator=(const ReferenceSimulator&) = delete;
 
+  /// The model the system was built from (a copy).
   const CooperativeModel& model() const;
+  /// The integrator options it was built with.
   const ReferenceIntegratorOptions& options() const;
 
   /// The inputs as a function of (t, object state). May be replaced between advanceTo calls.
@@ -56,6 +63,7 @@ class ReferenceSimulator {
   /// fails or the state becomes non-finite, std::logic_error before initialize().
   void advanceTo(double t);
 
+  /// The current time t [s].
   double getTime() const;
   /// Object pose (quaternion as integrated by Simbody, normalized) and COM twist.
   ObjectState getObjectState() const;
@@ -63,6 +71,7 @@ class ReferenceSimulator {
   ReferenceEvaluation evaluate() const;
   /// max(position, velocity) weld constraint error at the current state.
   double getConstraintError() const;
+  /// The weld constraint errors at the current state, position and velocity apart.
   ReferenceConstraintErrors getConstraintErrors() const;
   /// Total power of the weld constraint forces at the current state.
   double getWeldPower() const;
@@ -70,6 +79,7 @@ class ReferenceSimulator {
   /// springs' potentials 1/2 dp^T k_i dp + 4 kappa_i (1 - |eta_e|) about the current desired
   /// poses. Throws std::logic_error when a rot_stiffness is not isotropic (no potential).
   double getTotalEnergy() const;
+  /// Integrator counters since initialize().
   ReferenceIntegratorStatistics getStatistics() const;
 
  private:

@@ -24,9 +24,9 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
 
 /// The paper's figures: number, file name, caption.
 struct FigureSpec {
-  int number;
-  std::string file;
-  std::string caption;
+  int number;           ///< the paper's figure number
+  std::string file;     ///< the image file written, e.g. fig6_path.png
+  std::string caption;  ///< what it shows
 };
 const std::vector<FigureSpec>& paperFigures();
 

@@ -14,13 +14,16 @@ namespace coop::sim {
 /// `cap` must outlive the adjuster; *cap == 0 means no cap (odeint's behaviour).
 class CappedStepAdjuster : public boost::numeric::odeint::default_step_adjuster<double, double> {
  public:
+  /// Odeint's adjuster, whose formulas are used.
   using Base = boost::numeric::odeint::default_step_adjuster<double, double>;
   /// No cap by default (odeint default-constructs its adjuster argument; clang instantiates it).
   explicit CappedStepAdjuster(const double* cap = &no_cap_) : cap_(cap) {}
+  /// After a rejected step: odeint's smaller step for `error` (> 1), within the cap.
   double decrease_step(double dt, double error, int error_order) {
     m_max_dt = *cap_;
     return Base::decrease_step(dt, error, error_order);
   }
+  /// After an accepted step: odeint's larger step for `error` (< 0.5), at most the cap.
   double increase_step(double dt, double error, int stepper_order) {
     m_max_dt = *cap_;
     if (error < 0.5 && m_max_dt > 0.0) {
@@ -34,6 +37,7 @@ class CappedStepAdjuster : public boost::numeric::odeint::default_step_adjuster<
     }
     return Base::increase_step(dt, error, stepper_order);
   }
+  /// Whether `dt` is within the cap.
   bool check_step_size_limit(double dt) {
     m_max_dt = *cap_;
     return Base::check_step_size_limit(dt);

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "reference_results.hpp"  // PrintedEquationResult, shared with the reference suites
+#include "coop/verification/reference_results.hpp"  // PrintedEquationResult, shared with the reference suites
 
 namespace coop::verification {
 

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# The install test (CTest `install_examples`; docs/install.md): installs a built tree into a
+# temporary prefix, checks what was installed, builds examples/ out of tree against it with
+# find_package(coop) and runs them, compares their numbers with the installed `coop eval`, and
+# builds example (a) once more with pkg-config instead of CMake.
+#   scripts/install_test.sh BUILD_DIR
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=$(cd "$1" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+prefix=$work/prefix
+fail() { echo "install_test: $*" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$prefix" >/dev/null
+data=$prefix/share/coop/fixtures
+scenario=$data/paper_peeling.yaml
+state=$data/states/paper_moving.yaml
+for f in bin/coop lib/cmake/coop/coopConfig.cmake lib/cmake/coop/coopConfigVersion.cmake \
+  lib/pkgconfig/coop-model.pc lib/pkgconfig/coop-io.pc include/coop/model/cooperative.hpp \
+  include/coop/io/scenario.hpp share/coop/fixtures/golden/manifest.json; do
+  [ -e "$prefix/$f" ] || fail "not installed: $f"
+done
+# Private headers stay private: no src/ header, none of verification/support.
+for private in closed_chain_system.hpp random_system.hpp newton_euler.hpp check_util.hpp; do
+  if find "$prefix/include" -name "$private" | grep -q .; then fail "private header installed: $private"; fi
+done
+if grep -rqE '#include "(random_system|newton_euler|reference_systems|closed_chain_system)' "$prefix/include"; then
+  fail "an installed header includes a private one"
+fi
+
+# A component brings its own dependencies only; a version outside 0.2 is refused.
+mkdir -p "$work/components"
+cat >"$work/components/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.16)
+project(components LANGUAGES CXX)
+find_package(coop 0.2 CONFIG REQUIRED COMPONENTS model)
+if(NOT TARGET coop::model OR TARGET coop::io OR TARGET coop::control OR TARGET coop::sim
+   OR DEFINED yaml-cpp_DIR OR DEFINED Simbody_DIR OR DEFINED Boost_DIR)
+  message(FATAL_ERROR "COMPONENTS model loaded more than coop::model and Eigen3")
+endif()
+find_package(coop 0.2 CONFIG REQUIRED COMPONENTS io)
+if(NOT TARGET coop::io OR TARGET coop::reference OR DEFINED Simbody_DIR)
+  message(FATAL_ERROR "COMPONENTS io loaded more than model, io and yaml-cpp")
+endif()
+find_package(coop 0.3 CONFIG QUIET)
+if(coop_FOUND)
+  message(FATAL_ERROR "coop 0.3 was accepted")
+endif()
+find_package(coop 0.2 CONFIG REQUIRED COMPONENTS verification)
+CMAKE
+cmake -S "$work/components" -B "$work/components/build" -DCMAKE_PREFIX_PATH="$prefix" \
+  >"$work/components.log" 2>&1 || { cat "$work/components.log" >&2; fail "component check failed"; }
+
+# The examples, out of tree, with find_package(coop) (consumer flags: the compiler's default
+# -march, whatever the library was built with).
+cmake -S "$root/examples" -B "$work/examples" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_PREFIX_PATH="$prefix" >"$work/examples.log" 2>&1 ||
+  { cat "$work/examples.log" >&2; fail "examples: configure failed"; }
+cmake --build "$work/examples" -j"$(nproc)" >>"$work/examples.log" 2>&1 ||
+  { cat "$work/examples.log" >&2; fail "examples: build failed"; }
+
+"$work/examples/feedforward" "$scenario" || fail "feedforward along the trajectory failed"
+"$work/examples/control_loop" "$scenario" || fail "control_loop failed"
+
+# Example (a)'s numbers at a state against the installed `coop eval`.
+"$prefix/bin/coop" eval "$scenario" --state "$state" >"$work/eval.json"
+"$work/examples/feedforward" "$scenario" "$state" >"$work/feedforward.json"
+compare_with_eval() {
+  /usr/bin/python3 - "$work/eval.json" "$1" <<'PY'
+import json, sys
+reduced = json.load(open(sys.argv[1]))["reduced"]
+mine = json.load(open(sys.argv[2]))
+expected = {"h_g": reduced["h_g"]}
+for r in range(6):
+    expected[f"H{r}"] = reduced["H"][r]
+    expected[f"C{r}"] = reduced["C"][r]
+for i, h in enumerate(reduced["grasp_wrenches"]):
+    expected[f"grasp_wrench{i}"] = h
+if set(expected) != set(mine):
+    sys.exit(f"install_test: keys differ: {sorted(set(expected) ^ set(mine))}")
+for key, values in expected.items():
+    for a, b in zip(values, mine[key]):
+        if abs(a - b) > 1e-12 * (1 + abs(a)):
+            sys.exit(f"install_test: {key}: coop eval {a!r}, example {b!r}")
+print(f"install_test: {sys.argv[2].split('/')[-1]}: {len(expected)} rows equal to coop eval's")
+PY
+}
+compare_with_eval "$work/feedforward.json" || fail "feedforward differs from coop eval"
+
+# The same example with pkg-config instead of CMake, and another -march than CMake's default.
+read -r -a pc_flags <<<"$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --cflags --libs coop-io)"
+"${CXX:-c++}" -std=c++17 -O2 -march=x86-64 "$root/examples/feedforward/feedforward.cpp" "${pc_flags[@]}" \
+  -Wl,-rpath,"$prefix/lib" -o "$work/feedforward_pc" || fail "pkg-config build failed"
+"$work/feedforward_pc" "$scenario" "$state" >"$work/feedforward_pc.json"
+compare_with_eval "$work/feedforward_pc.json" || fail "the pkg-config build differs from coop eval"
+echo "install_test: passed"
