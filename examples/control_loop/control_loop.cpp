@@ -1,10 +1,11 @@
 // A user's control loop: coop's centralized controller (Eq. 22-26) stepped at 1 kHz against the
-// reduced model (Eq. 13) as the plant, which the user integrates (10 semi-implicit Euler steps
+// reduced model (Eq. 13) as the plant, which the user integrates (10 second-order Taylor steps
 // per control period). The paper's gains; the tool, at rest on the surface {C}, is commanded
 // 1 cm along {C}'s y (a position axis: critically damped, K_t = 16, D_t = 8) with no contact.
 //   control_loop SCENARIO    exit 1 unless (a) at every step the plant's acceleration under the
 //   controller's inputs is the controller's target xdd_o^t (the library's own test tolerance)
 //   and (b) the tool's y follows e'' + 8 e' + 16 e = 0 to 2 % of the step (its settling band).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -49,11 +50,13 @@ int main(int argc, char** argv) {
     const double y_t = (state.pose.p + state.pose.q * model.object.tool.p).y() - 2.0;
     const double e = -depth * (1 + 4 * t) * std::exp(-4 * t);  // y_t - depth, analytic
     worst_path = std::max(worst_path, std::abs(y_t - depth - e));
-    for (int j = 0; j < 10; ++j) {  // the plant over [t, t + T)
+    for (int j = 0; j < 10; ++j) {  // the plant over [t, t + T): exact for a constant xdd_o
       controller.fillInput(t + j * dt, input);
-      state.twist += dt * forwardAcceleration(model, data, state, input);
-      state.pose.p += dt * state.twist.head<3>();
-      state.pose.q = integrateQuaternion(state.pose.q, state.twist.tail<3>(), dt);
+      const Vec6 a = forwardAcceleration(model, data, state, input);
+      state.pose.p += dt * state.twist.head<3>() + 0.5 * dt * dt * a.head<3>();
+      state.pose.q =
+          integrateQuaternion(state.pose.q, state.twist.tail<3>() + 0.5 * dt * a.tail<3>(), dt);
+      state.twist += dt * a;
     }
   }
   std::printf(
