@@ -69,6 +69,9 @@ coop_check_layer_links(coop_reference coop_model)
 coop_check_layer_links(coop_sim coop_model coop_control coop_io coop_reference)
 coop_check_layer_links(coop_verification coop_model coop_control coop_io coop_reference coop_sim
                        coop_test_support)
+# The Python module, beside app (option COOP_BUILD_PYTHON, on when pybind11 and numpy are
+# found).
+add_subdirectory(python)
 if(COOP_BUILD_TESTS)
   add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DCOOP_SOURCE_DIR=${PROJECT_SOURCE_DIR} -P
                                ${PROJECT_SOURCE_DIR}/cmake/check_layers.cmake)

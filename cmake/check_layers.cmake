@@ -15,7 +15,8 @@ set(coop_layers
     "io|model io|Simbody SimTK boost/ CLI/"
     "reference|model reference|yaml-cpp/ boost/ nlohmann/ CLI/"
     "sim|model control io reference sim|Simbody SimTK CLI/"
-    "verification/lib|model control io reference sim verification|CLI/")
+    "verification/lib|model control io reference sim verification|CLI/"
+    "python|model control io reference sim|CLI/")
 
 set(violations "")
 foreach(entry IN LISTS coop_layers)
