@@ -2,7 +2,8 @@
 """Per-call and per-state cost of the reduced model's forward acceleration from Python: one
 call per state (coop.forward_acceleration, and its matrix-free variant) against the batch path
 (coop.forward_acceleration_batch over an (n, 13) array). Prints the best of `--repeat` timings
-per state.
+per state, in process CPU time by default (robust on a loaded host; --clock wall for
+wall-clock time).
 
     PYTHONPATH=build/python /usr/bin/python3 python/bench.py [--scenario fixtures/paper_peeling.yaml]
 """
@@ -16,13 +17,17 @@ import numpy as np
 import coop
 
 
+CLOCKS = {"process": time.process_time, "wall": time.perf_counter}
+clock = CLOCKS["process"]
+
+
 def best_per_item(function, items, repeat):
     """The fastest of `repeat` runs of function(), divided by `items` [s]."""
     best = float("inf")
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = clock()
         function()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, clock() - start)
     return best / items
 
 
@@ -32,7 +37,10 @@ def main():
     parser.add_argument("--scenario", default=str(root / "fixtures" / "paper_peeling.yaml"))
     parser.add_argument("--state", default=str(root / "fixtures" / "states" / "paper_moving.yaml"))
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--clock", choices=sorted(CLOCKS), default="process")
     args = parser.parse_args()
+    global clock
+    clock = CLOCKS[args.clock]
 
     model = coop.load_scenario(args.scenario).model
     state, inp = coop.load_state(args.state, model)
@@ -40,7 +48,7 @@ def main():
     rng = np.random.default_rng(1)
     print(f"coop Python bindings, {platform.python_implementation()} {platform.python_version()}, "
           f"numpy {np.__version__}; scenario {pathlib.Path(args.scenario).name} "
-          f"(N = {model.num_arms}); best of {args.repeat}")
+          f"(N = {model.num_arms}); best of {args.repeat}, {args.clock} time")
     print(f"{'path':58s} {'per state':>12s}")
 
     calls = 20000

@@ -135,7 +135,7 @@ void bindControl(py::module_& m) {
                        const ControllerParameters& parameters) {
              return new Controller(std::move(model), parameters);
            }),
-           py::arg("model"), py::arg("parameters"))
+           py::arg("model").none(false), py::arg("parameters"))
       .def(py::init([](const Scenario& s) {
              return new Controller(s.model, sim::readClosedLoopScenario(s.scenario).controller);
            }),

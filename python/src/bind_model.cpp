@@ -211,7 +211,11 @@ void bindModel(py::module_& m) {
                        py::object arm_disturbances) {
              if (num_arms < 1) throw py::value_error("num_arms: must be at least 1");
              CooperativeInput in(num_arms);
-             if (!desired.is_none()) in.desired = desired.cast<Motion>();
+             if (!desired.is_none()) {
+               if (!py::isinstance<Motion>(desired))
+                 throw py::type_error("desired: expected a coop.Motion");
+               in.desired = desired.cast<Motion>();
+             }
              if (!arm_wrenches.is_none())
                setArmWrenches(in.arm_wrenches, arm_wrenches, "arm_wrenches");
              if (!tool_wrench.is_none())
@@ -325,7 +329,7 @@ void bindModel(py::module_& m) {
       m, "Data",
       "Workspace and results of the reduced model for one Model (coop.Data(model)). The "
       "algorithms fill it; its properties are copies of the last results.")
-      .def(py::init<std::shared_ptr<const CooperativeModel>>(), py::arg("model"))
+      .def(py::init<std::shared_ptr<const CooperativeModel>>(), py::arg("model").none(false))
       .def_property_readonly("H", [](const Data& d) { return toNumpy(d.value.H); })
       .def_property_readonly("C", [](const Data& d) { return toNumpy(d.value.C); })
       .def_property_readonly("C_as_printed",

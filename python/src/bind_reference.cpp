@@ -36,7 +36,7 @@ void bindReference(py::module_& m) {
       .def(py::init([](std::shared_ptr<const CooperativeModel> model) {
              return new Reference(std::move(model));
            }),
-           py::arg("model"))
+           py::arg("model").none(false))
       .def(
           "evaluate",
           [](Reference& r, const ObjectState& state, const CooperativeInput& input) {

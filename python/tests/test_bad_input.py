@@ -196,3 +196,25 @@ def test_simulate_arguments(scenario_path, tmp_path):
         coop.simulate(scenario_path, duration="long")
     with pytest.raises(coop.InputError, match="missing.yaml"):
         coop.simulate(str(tmp_path / "missing.yaml"))
+
+
+@pytest.mark.parametrize("call", [
+    lambda m: coop.Data(None),
+    lambda m: coop.ReferenceModel(None),
+    lambda m: coop.Controller(None, coop.ControllerParameters()),
+    lambda m: coop.forward_acceleration(None, coop.Data(m), coop.ObjectState(),
+                                        coop.CooperativeInput(3)),
+    lambda m: coop.forward_acceleration_batch(None, np.zeros((1, 13))),
+    lambda m: coop.evaluate_reference(None, coop.ObjectState(), coop.CooperativeInput(3)),
+    lambda m: coop.load_state("state.yaml", None),
+    lambda m: coop.Model(coop.ObjectParameters(), [None]),
+    lambda m: coop.CooperativeInput(3, desired=5),
+    lambda m: coop.CooperativeInput(3, desired=np.zeros(7)),
+    lambda m: setattr(coop.CooperativeInput(3), "desired", None),
+    lambda m: coop.simulate(None),
+    lambda m: coop.compute_grasp_wrenches(m, coop.Data(m), coop.ObjectState(), None, "a"),
+])
+def test_wrong_argument_types(model, call):
+    """None or another type where a coop object is expected: TypeError, not a crash."""
+    with pytest.raises(TypeError):
+        call(model)
