@@ -16,7 +16,8 @@ set(coop_layers
     "reference|model reference|yaml-cpp/ boost/ nlohmann/ CLI/"
     "sim|model control io reference sim|Simbody SimTK CLI/"
     "study|model control io reference sim study|Simbody SimTK CLI/"
-    "verification/lib|model control io reference sim verification|CLI/")
+    "verification/lib|model control io reference sim verification|CLI/"
+    "python|model control io reference sim|CLI/")
 
 set(violations "")
 foreach(entry IN LISTS coop_layers)
