@@ -1,9 +1,13 @@
-// `coop verify [--out DIR] [--quick] [--seed N] [--only NAME...] [--results DIR]`: runs every
-// registered check (verification/lib, issue 5) and writes DIR/report.md and DIR/report.html.
-// Exit 0 only when every check passes; otherwise the failed checks are named on stderr and
-// the exit code is 1 (main.cpp turns the exception into it).
+// `coop verify [SCENARIO...] [--out DIR] [--quick] [--seed N] [--only NAME...] [--results DIR]
+// [--json] [--junit FILE]`: runs every registered check (verification/lib) on the built-in
+// systems or, with scenarios, on each scenario's system, and writes DIR/report.md and
+// DIR/report.html. Exit 0 only when every check passes (not applicable counts as passing);
+// otherwise the failed checks are named on stderr and the exit code is 1 (main.cpp turns the
+// exception into it); a scenario that cannot be used exits 2 before anything runs.
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -13,8 +17,10 @@
 
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/sim/output.hpp"
 #include "coop/verification/check.hpp"
 #include "coop/verification/report.hpp"
+#include "coop/verification/user_system.hpp"
 
 namespace coop::cli {
 
@@ -26,6 +32,9 @@ struct VerifyOptions {
   std::uint64_t seed = 20240615;
   std::vector<std::string> only;
   std::string results_directory;
+  std::vector<std::string> scenarios;
+  bool json = false;
+  std::string junit;
 };
 
 void runVerifyCommand(const VerifyOptions& options, const std::string& command_line) {
@@ -37,10 +46,25 @@ void runVerifyCommand(const VerifyOptions& options, const std::string& command_l
   if (registry.checks().empty())
     throw io::InputError("command line", "--only", "matches no check (coop verify --list)");
 
+  std::vector<std::shared_ptr<const v::UserSystem>> systems;
+  for (const std::string& path : options.scenarios)
+    systems.push_back(std::make_shared<const v::UserSystem>(v::loadUserSystem(path)));
+
   v::VerificationRun run;
   run.metadata = v::collectRunMetadata(context, command_line);
   const auto start = std::chrono::steady_clock::now();
-  run.results = v::runChecks(registry, context);
+  if (systems.empty()) run.results = v::runChecks(registry, context);
+  for (const auto& system : systems) {
+    context.system = system;
+    v::SystemSummary summary{system->path, system->sha256, system->scenario.model.numArms(), ""};
+    for (v::CheckResult& r : v::runChecks(registry, context)) {
+      r.system = system->label;
+      if (!r.not_applicable)
+        summary.checks_run += (summary.checks_run.empty() ? "" : ", ") + r.name;
+      run.results.push_back(std::move(r));
+    }
+    run.systems.push_back(summary);
+  }
   run.metadata.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string results = options.results_directory;
@@ -51,12 +75,30 @@ void runVerifyCommand(const VerifyOptions& options, const std::string& command_l
   run.external_printed_equations = v::loadPrintedEquationRecords(results);
   v::writeReports(run, options.out_directory);
 
-  for (const v::CheckResult& r : run.results)
-    std::cout << (r.passed ? "PASS  " : "FAIL  ") << r.name << "  worst " << r.worst_error
-              << " (tolerance " << r.tolerance << ", " << r.samples << " samples)\n";
-  std::cout << "report: " << options.out_directory << "/report.md, " << options.out_directory
-            << "/report.html\n"
-            << std::flush;
+  if (!options.junit.empty())
+    sim::writeFileAtomically(options.junit, v::junitXml(command_line, run.results));
+  std::ostream& out = options.json ? std::cerr : std::cout;
+  for (const v::SystemSummary& s : run.systems)
+    out << "system " << s.path << " (sha256 " << s.sha256 << ", N = " << s.arms << ")\n";
+  for (const v::CheckResult& r : run.results) {
+    std::string verdict = r.verdict();
+    for (char& c : verdict) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    out << std::left << std::setw(15) << verdict << r.name
+        << (r.system.empty() ? "" : " [" + r.system + "]");
+    if (r.not_applicable)
+      out << "  " << r.notes.front();
+    else if (r.informational)
+      out << "  " << r.worst_error << (r.unit.empty() ? "" : " " + r.unit) << " (" << r.samples
+          << " samples)";
+    else
+      out << "  worst " << r.worst_error << (r.unit.empty() ? "" : " " + r.unit) << " (tolerance "
+          << r.tolerance << ", " << r.samples << " samples)";
+    out << "\n";
+  }
+  out << "report: " << options.out_directory << "/report.md, " << options.out_directory
+      << "/report.html\n"
+      << std::flush;
+  if (options.json) std::cout << v::resultsJson(run.results, run.metadata) << std::flush;
   const std::vector<std::string> failed = run.failedChecks();
   if (!failed.empty()) {
     std::ostringstream message;
@@ -78,6 +120,11 @@ void registerVerifyCommand(CLI::App& app) {
       "equations, the closed loop on both plants, the paper's claims with Fig. 7-14, the RMS "
       "errors with noise, the golden trajectories) and write report.md and report.html; exit 1 "
       "when a check fails");
+  verify->add_option("scenario", options->scenarios,
+                     "closed-loop scenario files: run every applicable check on each one's "
+                     "system (default: the built-in systems)");
+  verify->add_flag("--json", options->json, "results as JSON on stdout (the text goes to stderr)");
+  verify->add_option("--junit", options->junit, "write the results as JUnit XML to FILE");
   verify->add_option("--out", options->out_directory, "report directory (default verify-out)");
   verify->add_flag("--quick", options->quick, "reduced sample sizes (under a minute)");
   verify->add_option("--seed", options->seed, "base seed of the random states");
@@ -96,6 +143,7 @@ void registerVerifyCommand(CLI::App& app) {
     if (options->quick) command_line += " --quick";
     command_line += " --seed " + std::to_string(options->seed) + " --out " + options->out_directory;
     for (const auto& o : options->only) command_line += " --only " + o;
+    for (const auto& s : options->scenarios) command_line += " " + s;
     (void)verify;
     runVerifyCommand(*options, command_line);
   });

@@ -28,8 +28,15 @@ if(TRUE)
   endif()
   target_compile_definitions(
     coop_verification PRIVATE COOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-                              COOP_GIT_REVISION="${coop_configure_git_revision}"
-                              COOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                              COOP_GIT_REVISION="${coop_configure_git_revision}")
+  # The build tree's data directory (data_directory.hpp): <build>/share/coop/fixtures links to
+  # the source fixtures/, so <build>/coop finds its data as an installed coop does. (The install
+  # rules make the same link; whichever configures first creates it.)
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/coop/fixtures)
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/coop)
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/fixtures ${CMAKE_BINARY_DIR}/share/coop/fixtures
+         SYMBOLIC)
+  endif()
 endif()
 
 if(NOT COOP_BUILD_TESTS)
@@ -91,8 +98,10 @@ if(TARGET coop_verification)  # the `coop` target (app/) is defined after this f
   add_test(NAME verify_quick COMMAND coop verify --quick --out ${CMAKE_BINARY_DIR}/verify-quick
                                      --results ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(verify_quick PROPERTIES TIMEOUT 300)
-  # The golden regression (issue 5): the reference plant against fixtures/golden, every case in
-  # full (about 20 s); exit 1 on a difference above tolerance.
-  add_test(NAME golden_compare COMMAND coop golden --dir ${PROJECT_SOURCE_DIR}/fixtures/golden)
+  # The golden regression: the built-in golden set (fixtures/golden of the build tree's data
+  # directory) re-simulated, every case in full (about 20 s); exit 1 on a difference above
+  # tolerance.
+  add_test(NAME golden_compare COMMAND coop golden check
+                                       ${CMAKE_BINARY_DIR}/share/coop/fixtures/golden)
   set_tests_properties(golden_compare PROPERTIES TIMEOUT 300)
 endif()

@@ -252,9 +252,11 @@ TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed 
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("manifest.json") != std::string::npos);
 
-  // A copy of the golden set with one position moved by 5e-9 m (tolerance 1e-9 m).
+  // A copy of the golden set (with the scenario its manifest names relative to itself) with one
+  // position moved by 5e-9 m (tolerance 1e-9 m).
   const std::string copy = dir.path() + "/golden";
   std::filesystem::copy(std::string(COOP_FIXTURES_DIR) + "/golden", copy);
+  std::filesystem::copy(paperScenarioPath(), dir.path() + "/paper_peeling.yaml");
   const std::string csv = copy + "/random_n1_smooth.csv";
   std::istringstream lines(readWholeFile(csv));
   std::string line, text;
@@ -274,5 +276,149 @@ TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed 
   CHECK(changed.exit_code == 1);
   CHECK(changed.out.find("random_n1_smooth.csv        p_x") != std::string::npos);
   CHECK(changed.out.find("ABOVE TOLERANCE") != std::string::npos);
-  CHECK(changed.err.find("differ by more than their tolerance") != std::string::npos);
+  CHECK(changed.err.find("1 case(s) above tolerance") != std::string::npos);
+}
+
+namespace {
+
+/// The lines of a text file with `key: value` replaced where the line starts with `key:`
+/// (after indentation).
+std::string withYamlValue(const std::string& text, const std::string& key,
+                          const std::string& value) {
+  std::istringstream lines(text);
+  std::string line, out;
+  while (std::getline(lines, line)) {
+    const auto start = line.find_first_not_of(' ');
+    if (start != std::string::npos && line.compare(start, key.size() + 1, key + ":") == 0)
+      line = line.substr(0, start) + key + ": " + value;
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][cli][golden]") {
+  ScratchDirectory dir;
+  const std::string scenario = dir.path() + "/two_arms.yaml";
+  const std::string original = readWholeFile(fixturePath("verify/two_arms.yaml"));
+  std::ofstream(scenario) << original;
+  const std::string golden = dir.path() + "/golden";
+  const std::string record = "golden record " + shellQuoted(scenario) + " --dir " +
+                             shellQuoted(golden) + " --plant reduced --duration 3 --rate 20";
+  const CommandResult recorded = runCoop(record);
+  INFO(recorded.out << recorded.err);
+  REQUIRE(recorded.exit_code == 0);
+  CHECK(recorded.out.find("added two_arms") != std::string::npos);
+  // A second case from the same file under another name, with its own tolerances.
+  REQUIRE(runCoop(record + " --name second --tolerance position=2e-9").exit_code == 0);
+  const std::string manifest = readWholeFile(golden + "/manifest.json");
+  CHECK(manifest.find("\"scenario\": \"../two_arms.yaml\"") != std::string::npos);
+  CHECK(manifest.find("\"position\": 2e-09") != std::string::npos);
+
+  const CommandResult checked = runCoop("golden check " + shellQuoted(golden) + " --json");
+  INFO(checked.out << checked.err);
+  CHECK(checked.exit_code == 0);
+  CHECK(checked.out.find("\"verdict\": \"pass\"") != std::string::npos);
+  CHECK(checked.out.find("\"name\": \"golden:second\"") != std::string::npos);
+
+  // The whole directory moved elsewhere with its scenario: still checks.
+  const std::string moved = dir.path() + "/moved";
+  std::filesystem::create_directories(moved);
+  std::filesystem::copy(golden, moved + "/golden");
+  std::filesystem::copy(scenario, moved + "/two_arms.yaml");
+  CHECK(runCoop("golden check " + shellQuoted(moved + "/golden")).exit_code == 0);
+
+  // The same system with a 0.1 % heavier object, recorded as its own case; its CSV put in
+  // place of two_arms.csv: check fails (exit 1), naming the columns and the first time above
+  // tolerance, and only that case.
+  const std::string heavy = dir.path() + "/heavy.yaml";
+  std::ofstream(heavy) << withYamlValue(original, "mass", "4.004");
+  REQUIRE(runCoop("golden record " + shellQuoted(heavy) + " --dir " + shellQuoted(golden) +
+                  " --plant reduced --duration 3 --rate 20")
+              .exit_code == 0);
+  std::filesystem::copy_file(golden + "/heavy.csv", golden + "/two_arms.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  const CommandResult regression = runCoop("golden check " + shellQuoted(golden));
+  INFO(regression.out << regression.err);
+  CHECK(regression.exit_code == 1);
+  CHECK(regression.out.find("two_arms.csv                tool_y") != std::string::npos);
+  CHECK(regression.out.find("ABOVE TOLERANCE") != std::string::npos);
+  CHECK(regression.out.find("REGRESSION: first above tolerance: ") != std::string::npos);
+  CHECK(regression.err.find("1 case(s) above tolerance, 0 case(s) with a changed") !=
+        std::string::npos);
+
+  // update re-records that case in place and keeps the others.
+  const CommandResult updated =
+      runCoop("golden update " + shellQuoted(golden) + " --case two_arms");
+  INFO(updated.out << updated.err);
+  CHECK(updated.exit_code == 0);
+  CHECK(updated.out.find("updated 1 of 3 case(s)") != std::string::npos);
+  const std::string after = readWholeFile(golden + "/manifest.json");
+  for (const char* name : {"two_arms", "second", "heavy"})
+    CHECK(after.find(std::string("\"name\": \"") + name + "\"") != std::string::npos);
+  CHECK(runCoop("golden check " + shellQuoted(golden)).exit_code == 0);
+
+  // An edited scenario file: its cases are reported as changed, not compared (exit 1).
+  std::ofstream(scenario) << withYamlValue(original, "mass", "4.004");
+  const std::string junit = dir.path() + "/golden.xml";
+  const CommandResult changed =
+      runCoop("golden check " + shellQuoted(golden) + " --junit " + shellQuoted(junit));
+  INFO(changed.out << changed.err);
+  CHECK(changed.exit_code == 1);
+  CHECK(changed.out.find("two_arms: CHANGED scenario") != std::string::npos);
+  CHECK(changed.out.find("second: CHANGED scenario") != std::string::npos);
+  CHECK(changed.err.find("0 case(s) above tolerance, 2 case(s) with a changed scenario file") !=
+        std::string::npos);
+  const std::string xml = readWholeFile(junit);
+  CHECK(xml.find("<testcase classname=\"coop\" name=\"golden:two_arms\"") != std::string::npos);
+  CHECK(xml.find("failures=\"2\"") != std::string::npos);
+}
+
+TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit 2",
+          "[io][cli][golden]") {
+  ScratchDirectory dir;
+  const std::string golden = dir.path() + "/golden";
+  const std::string scenario = dir.path() + "/two_arms.yaml";
+  std::filesystem::copy(fixturePath("verify/two_arms.yaml"), scenario);
+  REQUIRE(runCoop("golden record " + shellQuoted(scenario) + " --dir " + shellQuoted(golden) +
+                  " --plant reduced --duration 1")
+              .exit_code == 0);
+  const std::string manifest = readWholeFile(golden + "/manifest.json");
+  const std::string csv = readWholeFile(golden + "/two_arms.csv");
+  auto refused = [](const CommandResult& run, const std::string& file, const std::string& reason) {
+    INFO(run.out << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
+    CHECK(run.err.find(file) != std::string::npos);
+    CHECK(run.err.find(reason) != std::string::npos);
+  };
+  refused(runCoop("golden record " + shellQuoted(dir.path()) + " --dir " + shellQuoted(golden)),
+          dir.path(), "is not a file");
+  refused(runCoop("verify --quick " + shellQuoted(dir.path() + "/none.yaml")),
+          dir.path() + "/none.yaml", "is not a file");
+  refused(runCoop("golden check " + shellQuoted(dir.path())), dir.path() + "/manifest.json",
+          "not a golden directory");
+  refused(runCoop("golden update " + shellQuoted(golden) + " --case nothing"), "manifest.json",
+          "nothing: no such case");
+  refused(runCoop("golden record " + shellQuoted(scenario) + " --dir " + shellQuoted(golden) +
+                  " --tolerance speed=1"),
+          "--tolerance", "GROUP=VALUE");
+  std::filesystem::remove(golden + "/two_arms.csv");
+  refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv", "missing");
+  {
+    std::string wrong_header = csv;
+    wrong_header.replace(wrong_header.find("t,tool_x"), 8, "t,tool_q");
+    std::ofstream(golden + "/two_arms.csv") << wrong_header;
+    refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv",
+            "column tool_q where the manifest has tool_x");
+    std::ofstream(golden + "/two_arms.csv") << csv.substr(0, csv.size() - 20);
+    refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv",
+            "truncated");
+  }
+  // A refused update or record leaves every file as it was.
+  std::ofstream(golden + "/two_arms.csv") << csv;
+  CHECK(readWholeFile(golden + "/manifest.json") == manifest);
+  CHECK(readWholeFile(golden + "/two_arms.csv") == csv);
 }

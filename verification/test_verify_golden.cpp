@@ -33,21 +33,23 @@ double worstFraction(const std::vector<GoldenColumnDifference>& differences) {
 
 TEST_CASE("golden: written files read back to every digit; a change above tolerance is seen",
           "[verify][golden]") {
-  const std::vector<GoldenCase> cases = generateGoldenCases();
+  const std::string dir = (std::filesystem::temp_directory_path() / "coop-golden-test").string();
+  const std::vector<GoldenCase> cases = generateGoldenCases(dir);
   REQUIRE(cases.size() == 4);
   const GoldenCase& c = goldenCase(cases, "random_n1_smooth");
-  const GoldenTrajectory g = simulateGoldenCase(c);
+  const GoldenTrajectory g = simulateGoldenCase(c, dir);
   REQUIRE(g.rows.size() == 101);  // 2 s at 50 Hz
 
-  const std::string dir = (std::filesystem::temp_directory_path() / "coop-golden-test").string();
   std::filesystem::remove_all(dir);
-  writeGoldenSet(dir, {c}, {g}, "test", "rev", "date");
+  GoldenSet written;
+  putGoldenCase(written, c, g);
+  writeGoldenSet(dir, written);
   const GoldenSet set = readGoldenSet(dir);
   REQUIRE(set.trajectories.size() == 1);
   CHECK(set.trajectories[0].rows == g.rows);  // %.17g round-trips
   // The stored definition (model with every digit) reproduces the trajectory exactly.
   CHECK(worstFraction(compareGoldenTrajectories(set.trajectories[0],
-                                                simulateGoldenCase(set.cases[0]))) == 0.0);
+                                                simulateGoldenCase(set.cases[0], dir))) == 0.0);
 
   // One value moved by twice its tolerance fails the comparison, at that column and time.
   GoldenTrajectory moved = g;
@@ -68,21 +70,22 @@ TEST_CASE("golden: written files read back to every digit; a change above tolera
 
 TEST_CASE("golden: the tolerance is above the integration error, below a physical change",
           "[verify][golden][reference]") {
-  const std::vector<GoldenCase> cases = generateGoldenCases();
+  const std::vector<GoldenCase> cases = generateGoldenCases(".");
   const GoldenCase& c = goldenCase(cases, "random_n2_smooth");
-  const GoldenTrajectory g = simulateGoldenCase(c);
+  const GoldenTrajectory g = simulateGoldenCase(c, ".");
 
   // The reference at a 100x tighter accuracy: what a different step sequence (a compiler or
   // flag change) can move is of this order; the tolerance must leave a wide margin.
   GoldenCase tighter = c;
   tighter.definition["accuracy"] = 1e-12;
   const double integration =
-      worstFraction(compareGoldenTrajectories(g, simulateGoldenCase(tighter)));
+      worstFraction(compareGoldenTrajectories(g, simulateGoldenCase(tighter, ".")));
   // A relative change of 1e-6 of the object's mass must be seen.
   GoldenCase heavier = c;
   heavier.definition["model"]["object"]["mass"] =
       c.definition["model"]["object"]["mass"].get<double>() * (1.0 + 1e-6);
-  const double physical = worstFraction(compareGoldenTrajectories(g, simulateGoldenCase(heavier)));
+  const double physical =
+      worstFraction(compareGoldenTrajectories(g, simulateGoldenCase(heavier, ".")));
   std::cout << "[golden] worst difference as a fraction of the tolerance: accuracy 1e-10 vs 1e-12 "
             << integration << ", object mass x (1 + 1e-6) " << physical << "\n";
   CHECK(integration < 0.1);

@@ -30,6 +30,13 @@ void CheckResult::judge() {
   passed = std::isfinite(worst_error) && worst_error <= tolerance;
 }
 
+std::string CheckResult::verdict() const {
+  if (not_applicable) return "not_applicable";
+  if (changed_input) return "changed";
+  if (informational) return passed ? "info" : "fail";
+  return passed ? "pass" : "fail";
+}
+
 std::uint64_t CheckContext::seedFor(const std::string& name) const {
   // FNV-1a of the name, mixed with the base seed (splitmix64 finalizer).
   std::uint64_t h = 1469598103934665603ull;

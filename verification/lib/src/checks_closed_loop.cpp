@@ -20,10 +20,9 @@
 #include "coop/sim/scenario_sections.hpp"
 #include "coop/sim/simulation.hpp"
 #include "coop/verification/checks.hpp"
-
-#ifndef COOP_SOURCE_DIR
-#define COOP_SOURCE_DIR "."
-#endif
+#include "coop/verification/data_directory.hpp"
+#include "coop/verification/user_system.hpp"
+#include "systems.hpp"
 
 namespace coop::verification {
 
@@ -32,7 +31,7 @@ using detail::sci;
 namespace fs = std::filesystem;
 
 std::string paperScenarioPath() {
-  return std::string(COOP_SOURCE_DIR) + "/fixtures/paper_peeling.yaml";
+  return fixturePath("paper_peeling.yaml");
 }
 
 namespace {
@@ -43,10 +42,29 @@ struct RecordedRun {
   std::vector<sim::TrajectorySample> steps;
 };
 
+/// The checked scenario: the context's user system, else the paper's.
+struct CheckedScenario {
+  sim::ClosedLoopScenario scenario;
+  std::string path;
+  std::string label;
+  CooperativeModel reduced_model;  ///< the reduced plant's model (UserSystem::model_under_test)
+};
+
+CheckedScenario checkedScenario(const CheckContext& context) {
+  if (context.system)
+    return {context.system->scenario, context.system->path, context.system->label,
+            context.system->model_under_test};
+  const sim::ClosedLoopScenario paper = sim::loadClosedLoopScenario(paperScenarioPath());
+  return {paper, paperScenarioPath(), "the paper's scenario", paper.model};
+}
+
 RecordedRun runPaperScenario(const sim::ClosedLoopScenario& scenario, sim::PlantKind kind,
-                             double duration, bool noise) {
-  auto plant = sim::makePlant(kind, scenario.model, scenario.simulation.reduced,
-                              scenario.simulation.reference);
+                             double duration, bool noise,
+                             const CooperativeModel* reduced_model = nullptr) {
+  const CooperativeModel& model =
+      kind == sim::PlantKind::Reduced && reduced_model ? *reduced_model : scenario.model;
+  auto plant =
+      sim::makePlant(kind, model, scenario.simulation.reduced, scenario.simulation.reference);
   RecordedRun run;
   sim::RunOptions options;
   options.duration = duration;
@@ -66,14 +84,15 @@ std::string seconds(double t) {
 /// The SVGs of Fig. 7-14 that `coop simulate` writes for `result` (sim::writeFigures), as
 /// pre-rendered report figures. A gnuplot failure becomes a note, not a failed check.
 void addPaperFigures(CheckResult& r, const sim::ClosedLoopScenario& scenario,
-                     const sim::RunResult& result, const std::string& id_suffix) {
+                     const std::string& scenario_path, const sim::RunResult& result,
+                     const std::string& id_suffix) {
   char pattern[] = "/tmp/coop-verify-fig-XXXXXX";
   const char* tmp = mkdtemp(pattern);
   if (tmp == nullptr) throw std::runtime_error("cannot create a temporary directory in /tmp");
   const fs::path dir(tmp);
   try {
     sim::writeTrajectoryCsv((dir / "trajectory.csv").string(), scenario, result,
-                            sim::RunDescription{paperScenarioPath()});
+                            sim::RunDescription{scenario_path});
     sim::writeFigures(dir.string(), "trajectory.csv", scenario, result);
     for (const sim::FigureSpec& spec : sim::paperFigures()) {
       std::ifstream in(dir / spec.file, std::ios::binary);
@@ -103,18 +122,21 @@ CheckResult checkClosedLoopPlants(const CheckContext& context) {
   r.name = "closed_loop_plants";
   r.title = "Closed loop (Fig. 4) on the reduced plant (Eq. 13) vs the Simbody reference plant";
   const double position_tolerance = 1e-6, force_tolerance = 1e-4;
-  r.compared =
-      "the paper's scenario, noise off, controller at 1 kHz: the tool position p_t and the "
-      "tool wrench h_e at every control step, reduced plant vs reference plant";
+  const CheckedScenario checked = checkedScenario(context);
+  const sim::ClosedLoopScenario& scenario = checked.scenario;
+  r.compared = checked.label +
+               ", noise off, controller at its rate: the tool position p_t and the "
+               "tool wrench h_e at every control step, reduced plant vs reference plant";
   r.metric =
       "max over steps of max(|dp_t|_inf / 1e-6 m, |dh_e|_inf / 1e-4 N): each difference as a "
       "fraction of its tolerance";
+  r.unit = "fraction of tolerance";
   r.tolerance = 1.0;
-  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(paperScenarioPath());
   // Full: 30 s (the reference plant runs the 200 s scenario in about 4 minutes, too long for
   // the full report's budget); it covers the plunge, the first -X leg's start and its switch.
-  const double duration = context.quick ? 4.0 : 30.0;
-  const RecordedRun reduced = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, false);
+  const double duration = std::min(context.quick ? 4.0 : 30.0, scenario.simulation.duration);
+  const RecordedRun reduced =
+      runPaperScenario(scenario, sim::PlantKind::Reduced, duration, false, &checked.reduced_model);
   const RecordedRun reference =
       runPaperScenario(scenario, sim::PlantKind::Reference, duration, false);
   if (!reduced.result.complete) r.notes.push_back("reduced run: " + reduced.result.failure);
@@ -178,11 +200,17 @@ CheckResult checkClosedLoopPlants(const CheckContext& context) {
 }
 
 CheckResult checkPaperClaims(const CheckContext& context) {
-  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(paperScenarioPath());
+  const CheckedScenario checked = checkedScenario(context);
   // Quick: 50 s, the first -X pass (2-22 s), the Z step and the +X pass back (to about 44 s),
   // so that every claim can be judged (20 s would end inside the first pass).
-  const double duration = context.quick ? 50.0 : scenario.simulation.duration;
-  return checkPaperClaimsOn(scenario, duration, context.quick);
+  const double duration = std::min(context.quick ? 50.0 : checked.scenario.simulation.duration,
+                                   checked.scenario.simulation.duration);
+  CheckResult r = checkPaperClaimsOn(checked.scenario, duration, context.quick);
+  if (context.system) {
+    r.name = "acceptance";
+    r.title = "The scenario's acceptance claims on the reduced plant, noise off";
+  }
+  return r;
 }
 
 CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double duration,
@@ -193,10 +221,11 @@ CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double d
   const RecordedRun run = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, false);
   const std::vector<sim::AcceptanceCheck> claims = sim::acceptanceChecks(scenario, run.result);
   r.compared =
-      "the reduced plant's closed loop on the paper's scenario against the claims of DESIGN §7, "
+      "the reduced plant's closed loop on the scenario against the claims of DESIGN §7, "
       "as `coop simulate` judges them in summary.json (sim::acceptanceChecks)";
   r.metric = "number of claims that fail (of " + std::to_string(claims.size()) +
              "), an incomplete run counting as all failed";
+  r.unit = "failed claims";
   r.tolerance = 0.0;
   int failed = 0;
   for (const sim::AcceptanceCheck& c : claims) {
@@ -217,7 +246,7 @@ CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double d
                                          sci(m.z_min) + ", " + sci(m.z_max) + "] m");
   r.addRow("max internal wrench commanded (Eq. 23)", sci(m.max_internal_commanded));
   r.addRow("wall time", seconds(run.result.wall_seconds));
-  addPaperFigures(r, scenario, run.result, "");
+  addPaperFigures(r, scenario, "(the checked scenario)", run.result, "");
   r.judge();
   return r;
 }
@@ -227,15 +256,20 @@ CheckResult checkClosedLoopNoise(const CheckContext& context) {
   r.name = "closed_loop_noise";
   r.title = "Closed loop with noise on (DESIGN §6-7): RMS errors (informational)";
   r.informational = true;
-  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(paperScenarioPath());
-  const double duration = context.quick ? 50.0 : scenario.simulation.duration;
-  const RecordedRun run = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, true);
+  const CheckedScenario checked = checkedScenario(context);
+  const sim::ClosedLoopScenario& scenario = checked.scenario;
+  if (context.system && !scenario.noise.enabled)
+    return detail::notApplicable(r.name, r.title, "the scenario has noise off (noise.enabled)");
+  const double duration =
+      std::min(context.quick ? 50.0 : scenario.simulation.duration, scenario.simulation.duration);
+  const RecordedRun run =
+      runPaperScenario(scenario, sim::PlantKind::Reduced, duration, true, &checked.reduced_model);
   const sim::RunMetrics& m = run.result.metrics;
-  r.compared =
-      "the reduced plant's closed loop on the paper's scenario with the sensor noise and object "
-      "disturbance of the scenario (seed " +
-      std::to_string(scenario.noise.seed) + ") against the task's references";
+  r.compared = "the reduced plant's closed loop on " + checked.label +
+               " with the sensor noise and object disturbance of the scenario (seed " +
+               std::to_string(scenario.noise.seed) + ") against the task's references";
   r.metric = "RMS of the tool's Y error after the plunge [m] (reported, not judged)";
+  r.unit = "m (RMS Y error, not judged)";
   r.tolerance = std::numeric_limits<double>::infinity();
   r.worst_error = m.rms_y_error;
   r.samples = m.control_steps;
@@ -257,7 +291,7 @@ CheckResult checkClosedLoopNoise(const CheckContext& context) {
         " m depth: the tool leaves the material and the raster breaks up (see Fig. 13-14 "
         "below). The paper's claims are judged with noise off (paper_claims).");
   if (!run.result.complete) r.notes.push_back("run incomplete: " + run.result.failure);
-  addPaperFigures(r, scenario, run.result, "-noise");
+  addPaperFigures(r, scenario, checked.path, run.result, "-noise");
   r.judge();
   r.passed = run.result.complete && std::isfinite(m.rms_y_error);
   return r;

@@ -12,9 +12,11 @@
 #include "coop/model/grasp.hpp"
 #include "coop/reference/reference_simulator.hpp"
 #include "coop/verification/checks.hpp"
+#include "coop/verification/user_system.hpp"
 #include "random_system.hpp"
 #include "reference_reduced_integrator.hpp"
 #include "reference_systems.hpp"
+#include "systems.hpp"
 
 namespace coop::verification {
 
@@ -154,9 +156,11 @@ struct TrajectoryCase {
   Pose desired;
 };
 
-/// The paper's model and random physical models with isotropic springs; the start is
-/// displaced from the desired pose by up to 0.3 m and 0.5 rad and moving.
-std::vector<TrajectoryCase> energyCases(Rng& rng, bool zero_damping, bool quick) {
+/// The paper's model and random physical models with isotropic springs (with the context's
+/// user system: that system alone, from its start); the start is displaced from the desired pose
+/// by up to 0.3 m and 0.5 rad and moving.
+std::vector<TrajectoryCase> energyCases(Rng& rng, bool zero_damping, const CheckContext& context) {
+  const bool quick = context.quick;
   std::vector<TrajectoryCase> cases;
   auto displaced = [&](TrajectoryCase c) {
     c.desired = c.x0.pose;
@@ -166,6 +170,12 @@ std::vector<TrajectoryCase> energyCases(Rng& rng, bool zero_damping, bool quick)
     c.x0.twist = randomVec6(rng, 0.5);
     return c;
   };
+  if (context.system) {
+    cases.push_back(displaced({context.system->label + " (isotropic springs of the same trace)",
+                               withIsotropicSprings(context.system->model_under_test, zero_damping),
+                               context.system->scenario.simulation.initial_state, Pose()}));
+    return cases;
+  }
   cases.push_back(displaced(
       {"paper N=3", withIsotropicSprings(paperModel(), zero_damping), paperStartState(), Pose()}));
   const std::vector<std::pair<int, bool>> randoms =
@@ -200,11 +210,12 @@ CheckResult checkEnergyConservation(const CheckContext& context) {
   r.metric =
       "max_t |E(t) - E(0)| / E_flow, E_flow = max_t T + max_t U_spring + max_t |U_g(t) - "
       "U_g(0)| (the energy exchanged between the forms; independent of the gravity datum)";
+  r.unit = "fraction of E_flow";
   r.tolerance = 1e-8;
   Rng rng(context.seedFor(r.name));
   const double duration = context.quick ? 3.0 : 20.0;
   const double sample = 0.01;
-  const std::vector<TrajectoryCase> cases = energyCases(rng, true, context.quick);
+  const std::vector<TrajectoryCase> cases = energyCases(rng, true, context);
   Worst worst;
   Worst reference_energy_mismatch, kinetic_vs_H;
   Figure drift;
@@ -352,12 +363,13 @@ CheckResult checkPassivity(const CheckContext& context) {
       "worst over samples of |dE/dt - (y^T u - y^T D y - y^T J_e^T h_e)| / P and of the "
       "violation max(0, dE/dt - y^T u + y^T D y) / P, P = |y^T u| + y^T D y + |y^T J_e^T "
       "h_e| (the storage function that holds; Eq. 27's violation is reported, not judged)";
+  r.unit = "fraction of the power P";
   r.tolerance = 1e-6;
   Rng rng(context.seedFor(r.name));
   const double duration = context.quick ? 4.0 : 20.0;
   const double sample = 0.02;
-  std::vector<TrajectoryCase> cases = energyCases(rng, false, context.quick);
-  {
+  std::vector<TrajectoryCase> cases = energyCases(rng, false, context);
+  if (!context.system) {
     // The paper's case with every grasp at the COM: K of Eq. 17 is then symmetric and h_r = 0,
     // so what is left of V's failure is its quadratic orientation potential 1/2 kappa |e|^2.
     TrajectoryCase com = cases.front();
@@ -430,8 +442,8 @@ CheckResult checkPassivity(const CheckContext& context) {
             (case_violation.where.empty() ? std::string() : " (" + case_violation.where + ")") +
             ", " + std::to_string(case_violated) + " of " + std::to_string(case_samples) +
             " samples violate; worst Eq. 29 balance residual " + sci(case_residual.value));
-    if (&c == &cases.back()) com_residual = case_residual.value;
-    if (&c == &cases.front() || &c == &cases.back() || &c == &cases[1]) {
+    if (!context.system && &c == &cases.back()) com_residual = case_residual.value;
+    if (&c == &cases.front() || &c == &cases.back() || (cases.size() > 1 && &c == &cases[1])) {
       margin.series.push_back(thinned(sv, 800));
       margin.series.push_back(thinned(se, 800));
     }
@@ -522,6 +534,11 @@ Eigen::Matrix<double, 12, 12> linearizedDynamics(const CooperativeModel& model,
 }  // namespace
 
 CheckResult checkTheorem1Regulation(const CheckContext& context) {
+  if (context.system)
+    return detail::notApplicable(
+        "theorem1_regulation", "Theorem 1: regulation",
+        "the scenario's task is the force-controlled raster (a tracking task), not a "
+        "regulation to a constant x_o^d");
   CheckResult r;
   r.name = "theorem1_regulation";
   r.title =
@@ -535,9 +552,10 @@ CheckResult checkTheorem1Regulation(const CheckContext& context) {
       "worst over cases of |fitted rate - predicted rate| / predicted rate; the fitted "
       "rate is the least-squares slope of -ln|x_o - x_o^d| while it falls from 1e-2 to 1e-9 of "
       "its start";
+  r.unit = "relative error";
   r.tolerance = 0.05;
   Rng rng(context.seedFor(r.name));
-  std::vector<TrajectoryCase> cases = energyCases(rng, false, context.quick);
+  std::vector<TrajectoryCase> cases = energyCases(rng, false, context);
   Worst rate_error, final_ratio, energy_increase;
   bool all_stable = true;
   Figure decay;

@@ -12,10 +12,12 @@
 #include "coop/model/grasp.hpp"
 #include "coop/reference/reference_model.hpp"
 #include "coop/verification/checks.hpp"
+#include "coop/verification/user_system.hpp"
 #include "finite_differences.hpp"
 #include "newton_euler.hpp"
 #include "random_system.hpp"
 #include "reference_systems.hpp"
+#include "systems.hpp"
 
 namespace coop::verification {
 
@@ -46,22 +48,26 @@ CheckResult checkReducedVsNewtonEuler(const CheckContext& context) {
   r.metric =
       "relative error ||x - x_NE|| / ||x_NE|| of the object acceleration and of the "
       "stacked grasp wrenches (worst of both)";
+  r.unit = "relative error";
   r.tolerance = 1e-10;
   Rng rng(context.seedFor(r.name));
   const int per_case = context.quick ? 8 : 64;
   Worst acc, wrench, residual, printed_c_iso, printed_c_aniso;
   std::vector<double> acc_errors, wrench_errors;
-  for (int n = 1; n <= 8; ++n) {
-    for (const bool anisotropic : {false, true}) {
-      for (int k = 0; k < per_case; ++k) {
-        const CooperativeModel model = randomModel(rng, n, anisotropic);
-        const ObjectState state = randomState(rng);
-        const CooperativeInput input = randomInput(rng, state, n);
+  for (const detail::SystemFamily& family : detail::systemFamilies(context, false)) {
+    {
+      const bool anisotropic = family.anisotropic;
+      for (int k = 0; k < per_case * family.weight; ++k) {
+        const detail::ModelPair models = family.models(rng);
+        const CooperativeModel& model = models.tested;
+        const int n = model.numArms();
+        const ObjectState state = family.state(rng);
+        const CooperativeInput input = family.input(rng, state);
         CooperativeData data(model);
         forwardDynamics(model, data, state, input);
         const NewtonEulerSolution ne =
-            solveNewtonEuler(model, weldedPlantState(model, state), input);
-        const std::string at = caseName(n, anisotropic) + " state " + std::to_string(k);
+            solveNewtonEuler(models.truth, weldedPlantState(models.truth, state), input);
+        const std::string at = family.label + " state " + std::to_string(k);
         std::vector<Vec6> h(n);
         for (int i = 0; i < n; ++i) h[i] = data.arms[i].grasp_wrench;
         const double e_acc = relativeError(data.acceleration, ne.object_acceleration);
@@ -90,8 +96,10 @@ CheckResult checkReducedVsNewtonEuler(const CheckContext& context) {
   r.addRow("worst relative error, object acceleration", sci(acc.value) + " (" + acc.where + ")");
   r.addRow("worst relative error, grasp wrenches", sci(wrench.value) + " (" + wrench.where + ")");
   r.addRow("worst relative KKT residual of the Newton-Euler solve", sci(residual.value));
-  r.addRow("states", std::to_string(r.samples) + " (N = 1..8, isotropic and anisotropic, " +
-                         std::to_string(per_case) + " each)");
+  r.addRow("states",
+           std::to_string(r.samples) + (context.system ? " around the scenario's system"
+                                                       : " (N = 1..8, isotropic and anisotropic, " +
+                                                             std::to_string(per_case) + " each)"));
   r.addRow("with Eq. 15's printed C: worst acceleration error, isotropic J_i",
            sci(printed_c_iso.value));
   r.addRow("with Eq. 15's printed C: worst acceleration error, anisotropic J_i",
@@ -130,26 +138,29 @@ CheckResult checkReducedVsReference(const CheckContext& context) {
   r.metric =
       "relative error of the object acceleration and of the stacked grasp wrenches "
       "(worst of both)";
+  r.unit = "relative error";
   r.tolerance = 1e-8;
   Rng rng(context.seedFor(r.name));
   const int models = context.quick ? 1 : 5;
   const int states = context.quick ? 4 : 10;
   Worst acc, wrench, constraint;
   std::vector<double> acc_errors, wrench_errors;
-  for (int n = 1; n <= 8; ++n) {
-    for (const bool anisotropic : {false, true}) {
+  for (const detail::SystemFamily& family : detail::systemFamilies(context, true)) {
+    {
       for (int m = 0; m < models; ++m) {
-        const CooperativeModel model = randomPhysicalModel(rng, n, anisotropic);
-        ReferenceModel reference(model);
+        const detail::ModelPair pair = family.models(rng);
+        const CooperativeModel& model = pair.tested;
+        const int n = model.numArms();
+        ReferenceModel reference(pair.truth);
         CooperativeData data(model);
         ReferenceEvaluation ref;
-        for (int k = 0; k < states; ++k) {
-          const ObjectState state = randomState(rng);
-          const CooperativeInput input = randomInput(rng, state, n);
+        for (int k = 0; k < states * family.weight; ++k) {
+          const ObjectState state = family.state(rng);
+          const CooperativeInput input = family.input(rng, state);
           reference.evaluate(state, input, ref);
           forwardDynamics(model, data, state, input);
-          const std::string at = caseName(n, anisotropic) + " model " + std::to_string(m) +
-                                 " state " + std::to_string(k);
+          const std::string at =
+              family.label + " model " + std::to_string(m) + " state " + std::to_string(k);
           std::vector<Vec6> h(n);
           for (int i = 0; i < n; ++i) h[i] = data.arms[i].grasp_wrench;
           const double e_acc = relativeError(data.acceleration, ref.acceleration);
@@ -192,6 +203,7 @@ CheckResult checkCoriolisSkewSymmetry(const CheckContext& context) {
   r.metric =
       "worst of ||sym(Hdot - 2C)|| / ||Hdot|| (Christoffel C), ||Hdot - C - C^T|| / "
       "||Hdot|| and |xd^T (Hdot - 2C_printed) xd| / (||Hdot|| |xd|^2)";
+  r.unit = "relative error";
   r.tolerance = 1e-8;
   Rng rng(context.seedFor(r.name));
   const int per_case = context.quick ? 3 : 15;
@@ -199,16 +211,16 @@ CheckResult checkCoriolisSkewSymmetry(const CheckContext& context) {
   double printed_min = std::numeric_limits<double>::infinity();
   Worst printed_skew;
   std::vector<double> exact_values, printed_values;
-  for (int n = 1; n <= 8; ++n) {
-    for (const bool anisotropic : {false, true}) {
-      for (int k = 0; k < per_case; ++k) {
-        const CooperativeModel model = randomModel(rng, n, anisotropic);
-        const ObjectState state = randomState(rng);
-        const CooperativeInput input = randomInput(rng, state, n);
+  for (const detail::SystemFamily& family : detail::systemFamilies(context, false)) {
+    {
+      for (int k = 0; k < per_case * family.weight; ++k) {
+        const CooperativeModel model = family.models(rng).tested;
+        const ObjectState state = family.state(rng);
+        const CooperativeInput input = family.input(rng, state);
         CooperativeData data(model);
         computeReducedModel(model, data, state, input);
         computeCoriolisMatrixAsPrinted(model, data, state);
-        const std::string at = caseName(n, anisotropic) + " state " + std::to_string(k);
+        const std::string at = family.label + " state " + std::to_string(k);
         const Mat6 Hdot = inertiaRate(model, state, input, 1e-3);
         const double scale = Hdot.norm();
         const Mat6 X = Hdot - 2.0 * data.C;
@@ -289,6 +301,16 @@ struct SmoothFrameMotion {
     return m;
   }
 
+  /// A constant frame (a rigid grasp or tool offset).
+  static SmoothFrameMotion fixed(const Pose& offset) {
+    SmoothFrameMotion m;
+    m.p0 = offset.p;
+    m.a = m.phase_p = m.r0 = m.b = m.phase_r = Vec3::Zero();
+    m.omega_p = m.omega_r = Vec3::Ones();
+    m.q0 = offset.q;
+    return m;
+  }
+
   Pose pose(double t) const {
     Pose x;
     Vec3 r;
@@ -358,15 +380,25 @@ CheckResult checkAppendixB(const CheckContext& context) {
   r.metric =
       "relative error ||x - x_FD|| / max(||x_FD||, 1) (worst over Eq. 45-51, the "
       "holding form of Eq. 47)";
+  r.unit = "relative error";
   r.tolerance = 1e-7;
   Rng rng(context.seedFor(r.name));
   const int samples = context.quick ? 40 : 400;
   const double h = 1e-3;
   Worst e45, e46, e47, e47_printed, e48, e49, e50, e51;
   std::vector<double> holding_47, printed_47;
+  // The user's system: x_bc is each of its rigid grasp offsets and its tool offset in turn.
+  std::vector<Pose> offsets;
+  if (context.system) {
+    for (const ArmParameters& a : context.system->model_under_test.arms) offsets.push_back(a.grasp);
+    offsets.push_back(context.system->model_under_test.object.tool);
+    r.compared += " (x_bc: the scenario's grasp and tool offsets)";
+  }
   for (int k = 0; k < samples; ++k) {
     const SmoothFrameMotion ab = SmoothFrameMotion::random(rng);
-    const SmoothFrameMotion bc = SmoothFrameMotion::random(rng);
+    const SmoothFrameMotion bc = offsets.empty()
+                                     ? SmoothFrameMotion::random(rng)
+                                     : SmoothFrameMotion::fixed(offsets[k % offsets.size()]);
     const double t = uniform(rng, 0.0, 10.0);
     const std::string at = "sample " + std::to_string(k) + ", t = " + sci(t);
     const PoseFunction x_ab = [&](double s) { return ab.pose(s); };
@@ -466,24 +498,26 @@ CheckResult checkToolJacobian(const CheckContext& context) {
       "Eq. 13 re-solved with J_e^T h_e from toolJacobian / toolJacobianAsPrinted vs the "
       "independent Newton-Euler solve (-h_e acting at the tool point)";
   r.metric = "relative error of the object acceleration (holding form)";
+  r.unit = "relative error";
   r.tolerance = 1e-10;
   Rng rng(context.seedFor(r.name));
   const int per_case = context.quick ? 4 : 32;
   Worst holding, printed;
-  for (int n = 1; n <= 8; ++n) {
-    for (const bool anisotropic : {false, true}) {
-      for (int k = 0; k < per_case; ++k) {
-        const CooperativeModel model = randomModel(rng, n, anisotropic);
-        const ObjectState state = randomState(rng);
-        const CooperativeInput input = randomInput(rng, state, n);
+  for (const detail::SystemFamily& family : detail::systemFamilies(context, false)) {
+    {
+      for (int k = 0; k < per_case * family.weight; ++k) {
+        const detail::ModelPair models = family.models(rng);
+        const CooperativeModel& model = models.tested;
+        const ObjectState state = family.state(rng);
+        const CooperativeInput input = family.input(rng, state);
         CooperativeData data(model);
         computeReducedModel(model, data, state, input);
         const NewtonEulerSolution ne =
-            solveNewtonEuler(model, weldedPlantState(model, state), input);
+            solveNewtonEuler(models.truth, weldedPlantState(models.truth, state), input);
         const Vec6 rest = data.h_xd - data.h_r + data.h_od + data.h_x_tilde - data.h_g -
                           (data.C + data.D) * state.twist - data.K * data.pose_error;
         const Eigen::LLT<Mat6> llt(data.H);
-        const std::string at = caseName(n, anisotropic) + " state " + std::to_string(k);
+        const std::string at = family.label + " state " + std::to_string(k);
         holding.update(
             relativeError(llt.solve(rest - toolJacobian(data.p_ot).transpose() * input.tool_wrench),
                           ne.object_acceleration),
@@ -531,14 +565,20 @@ CheckResult checkGraspMatrix(const CheckContext& context) {
   r.metric =
       "worst of ||G G^+ - I||, ||G^+ - pinv_SVD(G)|| / ||pinv_SVD(G)||, ||P G^+ h|| / "
       "||G^+ h||, ||P P - P||, ||G P||, O(N) vs dense forms";
+  r.unit = "norm of a dimensionless matrix error";
   r.tolerance = 1e-10;
   Rng rng(context.seedFor(r.name));
   const int per_n = context.quick ? 10 : 100;
   Worst identity, svd, annihilate, idempotent, null_space, fast, shape;
-  for (int n = 1; n <= 8; ++n) {
-    for (int k = 0; k < per_n; ++k) {
+  // The user's system: its grasp points at random orientations of the object.
+  const CooperativeModel* user = context.system ? &context.system->model_under_test : nullptr;
+  const int n_first = user ? user->numArms() : 1, n_last = user ? user->numArms() : 8;
+  for (int n = n_first; n <= n_last; ++n) {
+    for (int k = 0; k < per_n * (user ? 8 : 1); ++k) {
       std::vector<Vec3> p(n);
-      for (Vec3& x : p) x = randomVec3(rng, 2.0);
+      const Quat q = user ? randomQuat(rng) : Quat::Identity();
+      for (int i = 0; i < n; ++i)
+        p[i] = user ? Vec3(q * user->arms[i].grasp.p) : randomVec3(rng, 2.0);
       const std::string at = "N=" + std::to_string(n) + " sample " + std::to_string(k);
       const Mat6X G = graspMatrix(p);
       shape.update((G.rows() == 6 && G.cols() == 6 * n) ? 0.0 : 1.0, at);

@@ -1,6 +1,6 @@
-// Golden-trajectory regression (golden.hpp): generation of the cases, simulation on the
-// reference plant (sim::makePlant; the paper's case through sim::runClosedLoop), the CSV and
-// manifest files, and the comparison.
+// Golden-trajectory regression (golden.hpp): the built-in cases, the simulation of a case
+// (sim::makePlant; scenario cases through sim::runClosedLoop), the CSV and manifest files, and
+// the comparison.
 #include "coop/verification/golden.hpp"
 
 #include <algorithm>
@@ -19,13 +19,11 @@
 #include "coop/sim/scenario_sections.hpp"
 #include "coop/sim/simulation.hpp"
 #include "coop/verification/checks.hpp"
+#include "coop/verification/data_directory.hpp"
 #include "coop/verification/report.hpp"
+#include "coop/verification/sha256.hpp"
 #include "random_system.hpp"
 #include "reference_systems.hpp"
-
-#ifndef COOP_SOURCE_DIR
-#define COOP_SOURCE_DIR "."
-#endif
 
 namespace coop::verification {
 
@@ -34,17 +32,29 @@ using sim::writeFileAtomically;
 using json = nlohmann::ordered_json;
 using detail::sci;
 
-double goldenTolerance(const std::string& unit) {
-  if (unit == "s") return 1e-12;  // the sample times themselves
-  if (unit == "m" || unit == "1") return 1e-9;
-  if (unit == "m/s" || unit == "rad/s") return 1e-8;
-  if (unit == "N" || unit == "N m") return 1e-6;
-  throw std::invalid_argument("no golden tolerance for the unit '" + unit + "'");
+constexpr const char* kManifestFormat = "coop golden manifest 2";
+
+GoldenTolerances goldenDefaultTolerances() {
+  return {{"time", 1e-12},  // the sample times themselves
+          {"position", 1e-9},
+          {"orientation", 1e-9},
+          {"velocity", 1e-8},
+          {"wrench", 1e-6}};
+}
+
+std::string goldenColumnGroup(const std::string& unit) {
+  if (unit == "s") return "time";
+  if (unit == "m") return "position";
+  if (unit == "1") return "orientation";
+  if (unit == "m/s" || unit == "rad/s") return "velocity";
+  if (unit == "N" || unit == "N m") return "wrench";
+  throw std::invalid_argument("no golden column group for the unit '" + unit + "'");
 }
 
 std::string goldenToleranceRationale() {
-  return "absolute, per unit: 1e-9 m and 1e-9 on quaternion components, 1e-8 m/s and rad/s, "
-         "1e-6 N and N m. The reference plant is deterministic on one machine and build, but a "
+  return "absolute, per column group (defaults): 1e-9 m (position) and 1e-9 on quaternion "
+         "components (orientation), 1e-8 m/s and rad/s (velocity), 1e-6 N and N m (wrench), "
+         "1e-12 s (time). The reference plant is deterministic on one machine and build, but a "
          "compiler or flag change perturbs rounding (1e-16) and with it the error-controlled "
          "integrator's step sequence (accuracy 1e-10): the trajectories then differ by the "
          "integration error, not by the rounding. The tolerances sit about 100x above the "
@@ -54,7 +64,7 @@ std::string goldenToleranceRationale() {
 }
 
 std::string defaultGoldenDirectory() {
-  return std::string(COOP_SOURCE_DIR) + "/fixtures/golden";
+  return fixturePath("golden");
 }
 
 namespace {
@@ -161,9 +171,13 @@ CooperativeModel readModel(const json& j, const std::string& where) {
   }
 }
 
-std::vector<GoldenColumn> columns(const std::vector<std::pair<std::string, std::string>>& spec) {
+std::vector<GoldenColumn> columns(const std::vector<std::pair<std::string, std::string>>& spec,
+                                  const GoldenTolerances& tolerances) {
   std::vector<GoldenColumn> c;
-  for (const auto& [name, unit] : spec) c.push_back({name, unit, goldenTolerance(unit)});
+  for (const auto& [name, unit] : spec) {
+    const std::string group = goldenColumnGroup(unit);
+    c.push_back({name, unit, group, tolerances.at(group)});
+  }
   return c;
 }
 
@@ -238,8 +252,8 @@ GoldenTrajectory simulateSmoothInput(const GoldenCase& c, double until) {
   ObjectState state;
   state.pose = readPose(key(key(d, "initial_state", where), "pose", where), where);
   state.twist = readVec<6>(key(key(d, "initial_state", where), "twist", where), where);
-  const double duration = key(d, "duration", where).get<double>();
-  const double rate = key(d, "sample_rate", where).get<double>();
+  const double duration = c.duration;
+  const double rate = c.rate;
   sim::ReferencePlantOptions options;
   options.accuracy = key(d, "accuracy", where).get<double>();
   options.constraint_tolerance = key(d, "constraint_tolerance", where).get<double>();
@@ -253,7 +267,7 @@ GoldenTrajectory simulateSmoothInput(const GoldenCase& c, double until) {
   plant->initialize(0.0, state);
   GoldenTrajectory g;
   g.name = c.name;
-  g.columns = columns(stateColumns());
+  g.columns = columns(stateColumns(), c.tolerances);
   const double end = until < 0.0 ? duration : std::min(until, duration);
   const long samples = std::lround(end * rate);
   for (long k = 0; k <= samples; ++k) {
@@ -265,46 +279,51 @@ GoldenTrajectory simulateSmoothInput(const GoldenCase& c, double until) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The paper's case: the closed loop on the reference plant through sim::runClosedLoop.
+// The scenario case: the closed loop through sim::runClosedLoop, noise off.
 
-GoldenTrajectory simulatePaperClosedLoop(const GoldenCase& c, double until) {
-  const std::string where = "golden case " + c.name;
-  const json& d = c.definition;
-  const std::string scenario_path =
-      std::string(COOP_SOURCE_DIR) + "/" + key(d, "scenario", where).get<std::string>();
-  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(scenario_path);
-  const double duration = key(d, "duration", where).get<double>();
-  const double rate = key(d, "sample_rate", where).get<double>();
-  const long stride = std::lround(scenario.simulation.output_rate / rate);
-  if (stride < 1 || std::abs(stride * rate - scenario.simulation.output_rate) > 1e-9)
-    throw io::InputError(where, "sample_rate", "must divide the scenario's output rate");
-  auto plant = sim::makePlant(sim::PlantKind::Reference, scenario.model,
+const std::vector<std::pair<std::string, std::string>>& scenarioColumns() {
+  static const std::vector<std::pair<std::string, std::string>> c = {
+      {"t", "s"},        {"tool_x", "m"},   {"tool_y", "m"}, {"tool_z", "m"}, {"object_x", "m"},
+      {"object_y", "m"}, {"object_z", "m"}, {"q_w", "1"},    {"q_x", "1"},    {"q_y", "1"},
+      {"q_z", "1"},      {"h_e_fx", "N"},   {"h_e_fy", "N"}, {"h_e_fz", "N"}, {"h_e_tx", "N m"},
+      {"h_e_ty", "N m"}, {"h_e_tz", "N m"}};
+  return c;
+}
+
+sim::PlantKind plantKind(const std::string& name, const std::string& where) {
+  if (name == "reference") return sim::PlantKind::Reference;
+  if (name == "reduced") return sim::PlantKind::Reduced;
+  throw io::InputError(where, "plant", "'" + name + "' is neither reference nor reduced");
+}
+
+/// The row stride for `rate` within the scenario's output rate.
+long sampleStride(const sim::ClosedLoopScenario& scenario, double rate, const std::string& where,
+                  const std::string& option) {
+  const double output_rate = scenario.simulation.output_rate;
+  const long stride = rate > 0.0 ? std::lround(output_rate / rate) : 0;
+  if (stride < 1 || std::abs(stride * rate - output_rate) > 1e-9)
+    throw io::InputError(where, option,
+                         "the rate must divide the scenario's output rate of " +
+                             std::to_string(output_rate) + " Hz");
+  return stride;
+}
+
+GoldenTrajectory simulateScenario(const GoldenCase& c, const std::string& directory, double until) {
+  const std::string path = (fs::path(directory) / c.scenario).lexically_normal().string();
+  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(path);
+  const std::string where = (fs::path(directory) / "manifest.json").string();
+  const long stride = sampleStride(scenario, c.rate, where, "cases." + c.name + ".sampling.rate");
+  auto plant = sim::makePlant(plantKind(c.plant, where), scenario.model,
                               scenario.simulation.reduced, scenario.simulation.reference);
   sim::RunOptions options;
-  options.duration = until < 0.0 ? duration : std::min(until, duration);
+  options.duration = until < 0.0 ? c.duration : std::min(until, c.duration);
   options.noise = false;
   const sim::RunResult result = sim::runClosedLoop(scenario, *plant, options);
   if (!result.complete)
-    throw std::runtime_error(where + ": the reference run stopped: " + result.failure);
+    throw std::runtime_error("golden case " + c.name + ": the run stopped: " + result.failure);
   GoldenTrajectory g;
   g.name = c.name;
-  g.columns = columns({{"t", "s"},
-                       {"tool_x", "m"},
-                       {"tool_y", "m"},
-                       {"tool_z", "m"},
-                       {"object_x", "m"},
-                       {"object_y", "m"},
-                       {"object_z", "m"},
-                       {"q_w", "1"},
-                       {"q_x", "1"},
-                       {"q_y", "1"},
-                       {"q_z", "1"},
-                       {"h_e_fx", "N"},
-                       {"h_e_fy", "N"},
-                       {"h_e_fz", "N"},
-                       {"h_e_tx", "N m"},
-                       {"h_e_ty", "N m"},
-                       {"h_e_tz", "N m"}});
+  g.columns = columns(scenarioColumns(), c.tolerances);
   for (std::size_t k = 0; k < result.samples.size(); k += static_cast<std::size_t>(stride)) {
     const sim::TrajectorySample& s = result.samples[k];
     std::vector<double> row = {s.t,
@@ -347,8 +366,12 @@ std::string csvText(const GoldenTrajectory& g, const GoldenCase& c) {
 
 std::vector<std::vector<double>> readCsvRows(const std::string& path,
                                              const std::vector<GoldenColumn>& columns) {
+  if (!fs::is_regular_file(path))
+    throw io::InputError(path, "",
+                         "missing (named by the manifest; coop golden update "
+                         "re-records it)");
   std::ifstream in(path);
-  if (!in) throw io::InputError(path, "file", "cannot be read (coop golden --update writes it)");
+  if (!in) throw io::InputError(path, "", "cannot be read");
   std::string line;
   bool header = false;
   std::vector<std::vector<double>> rows;
@@ -375,7 +398,7 @@ std::vector<std::vector<double>> readCsvRows(const std::string& path,
     if (fields.size() != columns.size())
       throw io::InputError(path, "line " + std::to_string(line_number),
                            "has " + std::to_string(fields.size()) + " fields, expected " +
-                               std::to_string(columns.size()));
+                               std::to_string(columns.size()) + " (truncated row?)");
     std::vector<double> row;
     for (const std::string& f : fields) {
       char* end = nullptr;
@@ -391,20 +414,92 @@ std::vector<std::vector<double>> readCsvRows(const std::string& path,
   return rows;
 }
 
+double positiveNumber(const json& j, const char* name, const std::string& where,
+                      const std::string& path) {
+  const json& v = key(j, name, where);
+  if (!v.is_number() || !(v.get<double>() > 0.0) || !std::isfinite(v.get<double>()))
+    throw io::InputError(where, path + name, "must be a positive number");
+  return v.get<double>();
+}
+
+std::string text(const json& j, const char* name, const std::string& where,
+                 const std::string& path) {
+  const json& v = key(j, name, where);
+  if (!v.is_string()) throw io::InputError(where, path + name, "must be a string");
+  return v.get<std::string>();
+}
+
+GoldenCase readCase(const json& f, const std::string& where, std::size_t index) {
+  const std::string at = "cases[" + std::to_string(index) + "].";
+  if (!f.is_object()) throw io::InputError(where, at, "must be an object");
+  GoldenCase c;
+  c.name = text(f, "name", where, at);
+  c.description = f.value("description", std::string());
+  c.kind = text(f, "kind", where, at);
+  const json& sampling = key(f, "sampling", where);
+  c.duration = positiveNumber(sampling, "duration", where, at + "sampling.");
+  c.rate = positiveNumber(sampling, "rate", where, at + "sampling.");
+  const json& tolerances = key(f, "tolerances", where);
+  for (auto& [group, value] : c.tolerances) {
+    if (!tolerances.contains(group)) continue;
+    if (!tolerances.at(group).is_number() || !(tolerances.at(group).get<double>() >= 0.0))
+      throw io::InputError(where, at + "tolerances." + group, "must be a number >= 0");
+    value = tolerances.at(group).get<double>();
+  }
+  c.command = f.value("command", std::string());
+  c.revision = f.value("revision", std::string());
+  c.date = f.value("date", std::string());
+  if (c.kind == "scenario") {
+    c.scenario = text(f, "scenario", where, at);
+    c.scenario_sha256 = text(f, "scenario_sha256", where, at);
+    c.plant = text(f, "plant", where, at);
+    plantKind(c.plant, where);
+  } else if (c.kind == "smooth_input") {
+    c.definition = key(f, "definition", where);
+  } else {
+    throw io::InputError(where, at + "kind",
+                         "'" + c.kind + "' is neither scenario nor smooth_input");
+  }
+  return c;
+}
+
+json caseJson(const GoldenCase& c, const GoldenTrajectory& g) {
+  json cols = json::array();
+  for (const GoldenColumn& col : g.columns)
+    cols.push_back(json{{"name", col.name}, {"unit", col.unit}, {"group", col.group}});
+  json tolerances;
+  for (const auto& [group, value] : c.tolerances) tolerances[group] = value;
+  json j{{"name", c.name},
+         {"file", c.name + ".csv"},
+         {"description", c.description},
+         {"kind", c.kind}};
+  if (c.kind == "scenario") {
+    j["scenario"] = c.scenario;
+    j["scenario_sha256"] = c.scenario_sha256;
+    j["plant"] = c.plant;
+  }
+  j["sampling"] = json{{"duration", c.duration}, {"rate", c.rate}, {"rows", g.rows.size()}};
+  j["tolerances"] = tolerances;
+  j["command"] = c.command;
+  j["revision"] = c.revision;
+  j["date"] = c.date;
+  j["columns"] = cols;
+  if (c.kind == "smooth_input") j["definition"] = c.definition;
+  return j;
+}
+
 }  // namespace
 
-std::vector<GoldenCase> generateGoldenCases() {
+std::vector<GoldenCase> generateGoldenCases(const std::string& directory) {
   std::vector<GoldenCase> cases;
   {
-    GoldenCase c;
-    c.name = "paper_reference_20s";
+    GoldenRecordOptions options;
+    options.name = "paper_reference_20s";
+    options.duration = 20.0;
+    GoldenCase c = makeScenarioCase(fixturePath("paper_peeling.yaml"), directory, options);
     c.description =
-        "the paper's scenario (fixtures/paper_peeling.yaml), closed loop on the reference plant, "
+        "the paper's scenario (paper_peeling.yaml), closed loop on the reference plant, "
         "noise off, the first 20 s, sampled at 10 Hz: tool position, object pose, h_e";
-    c.definition = json{{"kind", "paper_closed_loop"},
-                        {"scenario", "fixtures/paper_peeling.yaml"},
-                        {"duration", 20.0},
-                        {"sample_rate", 10.0}};
     cases.push_back(c);
   }
   const int arm_counts[] = {1, 2, 4};
@@ -423,15 +518,16 @@ std::vector<GoldenCase> generateGoldenCases() {
     const Vec3 axis = randomVec3(rng, 1.0).normalized();
     GoldenCase c;
     c.name = "random_n" + std::to_string(n) + "_smooth";
+    c.kind = "smooth_input";
+    c.duration = 2.0;
+    c.rate = 50.0;
     c.description = "random anisotropic system with N = " + std::to_string(n) +
                     " arms and random grasps (seed " + std::to_string(7000 + n) +
                     "), reference plant, smooth sinusoidal x_o^d and constant h_i^d, 2 s at 50 Hz: "
                     "object pose and twist";
+    c.command = "coop golden update";
     c.definition =
-        json{{"kind", "smooth_input"},
-             {"seed", 7000 + n},
-             {"duration", 2.0},
-             {"sample_rate", 50.0},
+        json{{"seed", 7000 + n},
              {"accuracy", 1e-10},
              {"constraint_tolerance", 1e-12},
              {"model", modelJson(model)},
@@ -448,76 +544,136 @@ std::vector<GoldenCase> generateGoldenCases() {
   return cases;
 }
 
-GoldenTrajectory simulateGoldenCase(const GoldenCase& golden_case, double until) {
-  const std::string kind =
-      key(golden_case.definition, "kind", "golden case " + golden_case.name).get<std::string>();
-  if (kind == "paper_closed_loop") return simulatePaperClosedLoop(golden_case, until);
-  if (kind == "smooth_input") return simulateSmoothInput(golden_case, until);
-  throw io::InputError("golden case " + golden_case.name, "kind", "unknown kind '" + kind + "'");
+GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string& directory,
+                            const GoldenRecordOptions& options) {
+  if (!fs::is_regular_file(scenario_path)) throw io::InputError(scenario_path, "", "is not a file");
+  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(scenario_path);
+  plantKind(options.plant, "--plant");
+  if (!(options.rate > 0.0)) throw io::InputError("--rate", "", "must be positive");
+  sampleStride(scenario, options.rate, "--rate", "");
+  if (options.duration >= 0.0 && !(options.duration > 0.0))
+    throw io::InputError("--duration", "", "must be positive");
+  GoldenCase c;
+  c.name = options.name.empty() ? fs::path(scenario_path).stem().string() : options.name;
+  if (c.name.empty() || c.name.find_first_of("/\\") != std::string::npos || c.name[0] == '.')
+    throw io::InputError("--name", "", "'" + c.name + "' cannot name a CSV file");
+  c.kind = "scenario";
+  c.scenario = fs::relative(fs::absolute(scenario_path), fs::absolute(directory)).generic_string();
+  c.scenario_sha256 = sha256OfFile(scenario_path);
+  c.plant = options.plant;
+  c.duration = options.duration > 0.0 ? std::min(options.duration, scenario.simulation.duration)
+                                      : scenario.simulation.duration;
+  c.rate = options.rate;
+  c.tolerances = options.tolerances;
+  c.description = fs::path(scenario_path).filename().string() + ", closed loop on the " + c.plant +
+                  " plant, noise off, " + sci(c.duration) + " s at " + sci(c.rate) +
+                  " Hz: tool position, object pose, h_e";
+  return c;
+}
+
+GoldenTrajectory simulateGoldenCase(const GoldenCase& golden_case, const std::string& directory,
+                                    double until) {
+  if (golden_case.kind == "scenario") return simulateScenario(golden_case, directory, until);
+  if (golden_case.kind == "smooth_input") return simulateSmoothInput(golden_case, until);
+  throw io::InputError("golden case " + golden_case.name, "kind",
+                       "unknown kind '" + golden_case.kind + "'");
 }
 
 GoldenSet readGoldenSet(const std::string& directory) {
+  if (!fs::is_directory(directory)) throw io::InputError(directory, "", "is not a directory");
   const std::string manifest_path = (fs::path(directory) / "manifest.json").string();
+  if (!fs::is_regular_file(manifest_path))
+    throw io::InputError(manifest_path, "",
+                         "missing: not a golden directory (coop golden record SCENARIO --dir " +
+                             directory + " creates one)");
   std::ifstream in(manifest_path);
-  if (!in)
-    throw io::InputError(manifest_path, "file",
-                         "cannot be read (run coop golden --update to create the golden set)");
-  GoldenSet set;
+  if (!in) throw io::InputError(manifest_path, "", "cannot be read");
+  json manifest;
   try {
-    set.manifest = json::parse(in);
+    manifest = json::parse(in);
   } catch (const json::exception& e) {
-    throw io::InputError(manifest_path, "json", e.what());
+    std::string reason = e.what();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');
+    throw io::InputError(manifest_path, "json", reason);
   }
-  const json& files = key(set.manifest, "cases", manifest_path);
-  for (const json& f : files) {
-    GoldenCase c;
-    c.name = key(f, "name", manifest_path).get<std::string>();
-    c.description = key(f, "description", manifest_path).get<std::string>();
-    c.definition = key(f, "definition", manifest_path);
-    GoldenTrajectory g;
-    g.name = c.name;
-    for (const json& col : key(f, "columns", manifest_path))
-      g.columns.push_back({key(col, "name", manifest_path).get<std::string>(),
-                           key(col, "unit", manifest_path).get<std::string>(),
-                           key(col, "tolerance", manifest_path).get<double>()});
-    g.rows = readCsvRows(
-        (fs::path(directory) / key(f, "file", manifest_path).get<std::string>()).string(),
-        g.columns);
-    set.cases.push_back(std::move(c));
-    set.trajectories.push_back(std::move(g));
+  try {
+    if (!manifest.is_object() || manifest.value("format", std::string()) != kManifestFormat)
+      throw io::InputError(manifest_path, "format",
+                           std::string("is not \"") + kManifestFormat + "\"");
+    const json& list = key(manifest, "cases", manifest_path);
+    if (!list.is_array()) throw io::InputError(manifest_path, "cases", "must be a list");
+    GoldenSet set;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      GoldenCase c = readCase(list[k], manifest_path, k);
+      for (const GoldenCase& other : set.cases)
+        if (other.name == c.name)
+          throw io::InputError(manifest_path, "cases[" + std::to_string(k) + "].name",
+                               "'" + c.name + "' appears twice");
+      GoldenTrajectory g;
+      g.name = c.name;
+      const std::string at = "cases[" + std::to_string(k) + "].columns";
+      for (const json& col : key(list[k], "columns", manifest_path)) {
+        GoldenColumn column;
+        column.name = text(col, "name", manifest_path, at + ".");
+        column.unit = text(col, "unit", manifest_path, at + ".");
+        try {
+          column.group = goldenColumnGroup(column.unit);
+        } catch (const std::invalid_argument& e) {
+          throw io::InputError(manifest_path, at, e.what());
+        }
+        column.tolerance = c.tolerances.at(column.group);
+        g.columns.push_back(column);
+      }
+      const std::string csv =
+          (fs::path(directory) / text(list[k], "file", manifest_path, "cases[].")).string();
+      g.rows = readCsvRows(csv, g.columns);
+      const long rows =
+          key(key(list[k], "sampling", manifest_path), "rows", manifest_path).get<long>();
+      if (static_cast<long>(g.rows.size()) != rows)
+        throw io::InputError(csv, "",
+                             "has " + std::to_string(g.rows.size()) +
+                                 " rows, the manifest records " + std::to_string(rows) +
+                                 " (truncated?)");
+      set.cases.push_back(std::move(c));
+      set.trajectories.push_back(std::move(g));
+    }
+    return set;
+  } catch (const json::exception& e) {
+    throw io::InputError(manifest_path, "", std::string("malformed: ") + e.what());
   }
-  return set;
 }
 
-void writeGoldenSet(const std::string& directory, const std::vector<GoldenCase>& cases,
-                    const std::vector<GoldenTrajectory>& trajectories, const std::string& command,
-                    const std::string& revision, const std::string& date) {
+void writeGoldenSet(const std::string& directory, const GoldenSet& set) {
   fs::create_directories(directory);
   json manifest;
+  manifest["format"] = kManifestFormat;
   manifest["what"] =
-      "coop golden trajectories (issue 5): reference-plant (Simbody) runs, compared by "
-      "`coop golden`, `coop verify` (golden_regression) and CTest (golden_compare)";
-  manifest["command"] = command;
-  manifest["revision"] = revision;
-  manifest["date"] = date;
+      "coop golden trajectories: each case's CSV and how it was made, compared by `coop golden "
+      "check DIR`, re-recorded by `coop golden update DIR [--case NAME]`, added by `coop golden "
+      "record SCENARIO --dir DIR`; scenario paths are relative to this file";
   manifest["tolerance"] = goldenToleranceRationale();
   json list = json::array();
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const GoldenTrajectory& g = trajectories.at(i);
-    json cols = json::array();
-    for (const GoldenColumn& c : g.columns)
-      cols.push_back(json{{"name", c.name}, {"unit", c.unit}, {"tolerance", c.tolerance}});
-    list.push_back(json{{"name", cases[i].name},
-                        {"file", cases[i].name + ".csv"},
-                        {"description", cases[i].description},
-                        {"rows", g.rows.size()},
-                        {"columns", cols},
-                        {"definition", cases[i].definition}});
-    writeFileAtomically((fs::path(directory) / (cases[i].name + ".csv")).string(),
-                        csvText(g, cases[i]));
+  for (std::size_t i = 0; i < set.cases.size(); ++i) {
+    const GoldenTrajectory& g = set.trajectories.at(i);
+    list.push_back(caseJson(set.cases[i], g));
+    writeFileAtomically((fs::path(directory) / (set.cases[i].name + ".csv")).string(),
+                        csvText(g, set.cases[i]));
   }
   manifest["cases"] = list;
   writeFileAtomically((fs::path(directory) / "manifest.json").string(), manifest.dump(1) + "\n");
+}
+
+bool putGoldenCase(GoldenSet& set, const GoldenCase& golden_case,
+                   const GoldenTrajectory& trajectory) {
+  for (std::size_t i = 0; i < set.cases.size(); ++i) {
+    if (set.cases[i].name != golden_case.name) continue;
+    set.cases[i] = golden_case;
+    set.trajectories[i] = trajectory;
+    return true;
+  }
+  set.cases.push_back(golden_case);
+  set.trajectories.push_back(trajectory);
+  return false;
 }
 
 std::vector<GoldenColumnDifference> compareGoldenTrajectories(const GoldenTrajectory& stored,
@@ -525,12 +681,12 @@ std::vector<GoldenColumnDifference> compareGoldenTrajectories(const GoldenTrajec
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<GoldenColumnDifference> out;
   for (const GoldenColumn& col : stored.columns)
-    out.push_back({stored.name + ".csv", col.name, 0.0, 0.0, col.tolerance});
+    out.push_back({stored.name + ".csv", col.name, col.unit, 0.0, 0.0, col.tolerance, -1.0});
   bool columns_match = fresh.columns.size() == stored.columns.size();
   for (std::size_t i = 0; columns_match && i < stored.columns.size(); ++i)
     columns_match = fresh.columns[i].name == stored.columns[i].name;
   if (!columns_match || fresh.rows.empty()) {
-    for (GoldenColumnDifference& d : out) d.max_difference = inf;
+    for (GoldenColumnDifference& d : out) d.max_difference = inf, d.first_above_time = 0.0;
     return out;
   }
   const double last_time = fresh.rows.back().front();
@@ -542,17 +698,90 @@ std::vector<GoldenColumnDifference> compareGoldenTrajectories(const GoldenTrajec
       for (GoldenColumnDifference& d : out) d.max_difference = inf;
       break;
     }
+    const double t = stored.rows[k].front();
     for (std::size_t i = 0; i < out.size(); ++i) {
       const double diff = std::abs(stored.rows[k][i] - fresh.rows[k][i]);
       if (diff > out[i].max_difference || !std::isfinite(diff)) {
         out[i].max_difference = std::isfinite(diff) ? diff : inf;
-        out[i].at_time = stored.rows[k].front();
+        out[i].at_time = t;
       }
+      if (out[i].first_above_time < 0.0 && !(diff <= out[i].tolerance)) out[i].first_above_time = t;
     }
   }
   if (compared != fresh.rows.size())  // fresh rows beyond the stored ones, or fewer stored
     for (GoldenColumnDifference& d : out) d.max_difference = inf;
   return out;
+}
+
+double GoldenCaseOutcome::worstFraction() const {
+  double worst = 0.0;
+  for (const GoldenColumnDifference& d : differences) {
+    const double f =
+        d.tolerance > 0.0 ? d.max_difference / d.tolerance : (d.max_difference > 0.0 ? 1e300 : 0.0);
+    if (f > worst || !std::isfinite(f)) worst = std::isfinite(f) ? f : 1e300;
+  }
+  return worst;
+}
+
+std::string GoldenCaseOutcome::firstAbove() const {
+  const GoldenColumnDifference* first = nullptr;
+  for (const GoldenColumnDifference& d : differences)
+    if (d.first_above_time >= 0.0 &&
+        (first == nullptr || d.first_above_time < first->first_above_time))
+      first = &d;
+  return first == nullptr ? "" : first->column + " at t = " + sci(first->first_above_time) + " s";
+}
+
+GoldenCaseOutcome checkGoldenCase(const GoldenSet& set, std::size_t index,
+                                  const std::string& directory, bool quick) {
+  const GoldenCase& c = set.cases.at(index);
+  GoldenCaseOutcome outcome;
+  outcome.name = c.name;
+  if (c.kind == "scenario") {
+    const std::string path = (fs::path(directory) / c.scenario).lexically_normal().string();
+    if (!fs::is_regular_file(path))
+      throw io::InputError(path, "", "is not a file (the scenario of golden case " + c.name + ")");
+    outcome.current_sha256 = sha256OfFile(path);
+    if (outcome.current_sha256 != c.scenario_sha256) {
+      outcome.status = GoldenCaseOutcome::Status::ScenarioChanged;
+      return outcome;
+    }
+  }
+  const double until = quick && c.kind == "scenario" ? 4.0 : -1.0;
+  const GoldenTrajectory fresh = simulateGoldenCase(c, directory, until);
+  outcome.rows = static_cast<long>(fresh.rows.size());
+  outcome.differences = compareGoldenTrajectories(set.trajectories.at(index), fresh);
+  for (const GoldenColumnDifference& d : outcome.differences)
+    if (!d.passed()) outcome.status = GoldenCaseOutcome::Status::Regression;
+  return outcome;
+}
+
+CheckResult goldenOutcomeResult(const GoldenCaseOutcome& outcome, const GoldenCase& golden_case) {
+  CheckResult r;
+  r.name = "golden:" + outcome.name;
+  r.title = "golden case " + outcome.name + ": " + golden_case.description;
+  r.compared = "the case re-simulated now against its stored CSV, column by column";
+  r.metric = "max over columns and rows of |now - stored| / column tolerance";
+  r.unit = "fraction of tolerance";
+  r.tolerance = 1.0;
+  r.samples = outcome.rows;
+  if (outcome.status == GoldenCaseOutcome::Status::ScenarioChanged) {
+    r.changed_input = true;
+    r.worst_error = 0.0;
+    r.passed = false;
+    r.notes.push_back("the scenario file changed since recording (sha256 " +
+                      golden_case.scenario_sha256 + " then, " + outcome.current_sha256 +
+                      " now): not compared; coop golden update DIR --case " + outcome.name +
+                      " re-records it");
+    return r;
+  }
+  r.worst_error = outcome.worstFraction();
+  r.worst_at = outcome.firstAbove();
+  for (const GoldenColumnDifference& d : outcome.differences)
+    r.addRow(d.column, sci(d.max_difference) + " " + d.unit + " at t = " + sci(d.at_time) +
+                           " s (tolerance " + sci(d.tolerance) + " " + d.unit + ")");
+  r.judge();
+  return r;
 }
 
 CheckResult checkGoldenRegression(const CheckContext& context) {
@@ -562,37 +791,31 @@ CheckResult checkGoldenRegression(const CheckContext& context) {
 CheckResult checkGoldenRegressionIn(const std::string& directory, bool quick) {
   CheckResult r;
   r.name = "golden_regression";
-  r.title = "Golden regression: the reference plant against fixtures/golden";
-  r.compared =
-      "reference-plant (Simbody) trajectories re-simulated now against the stored "
-      "golden CSVs of " +
-      directory + (quick ? " (quick: the paper's case up to 4 s)" : "");
+  r.title = "Golden regression: the stored golden trajectories re-simulated";
+  r.compared = "trajectories re-simulated now against the stored golden CSVs of " + directory +
+               (quick ? " (quick: scenario cases up to 4 s)" : "");
   r.metric = "max over files, columns and rows of |now - stored| / column tolerance";
+  r.unit = "fraction of tolerance";
   r.tolerance = 1.0;
   const GoldenSet set = readGoldenSet(directory);
-  r.addRow("golden revision / date", set.manifest.value("revision", std::string("?")) + " / " +
-                                         set.manifest.value("date", std::string("?")));
   r.addRow("tolerance", goldenToleranceRationale());
   detail::Worst worst;
   for (std::size_t i = 0; i < set.cases.size(); ++i) {
-    const bool paper = set.cases[i].definition.value("kind", std::string()) == "paper_closed_loop";
-    const double until = quick && paper ? 4.0 : -1.0;
-    const GoldenTrajectory fresh = simulateGoldenCase(set.cases[i], until);
-    r.samples += static_cast<long>(fresh.rows.size());
-    double case_worst = 0.0;
-    std::string case_worst_column;
-    for (const GoldenColumnDifference& d : compareGoldenTrajectories(set.trajectories[i], fresh)) {
-      const double fraction = d.max_difference / d.tolerance;
-      worst.update(fraction, d.file + " column " + d.column + " at t = " + sci(d.at_time) + " s");
-      if (fraction > case_worst || !std::isfinite(fraction)) {
-        case_worst = fraction;
-        case_worst_column =
-            d.column + " " + sci(d.max_difference) + " (tolerance " + sci(d.tolerance) + ")";
-      }
+    const GoldenCaseOutcome outcome = checkGoldenCase(set, i, directory, quick);
+    r.samples += outcome.rows;
+    if (outcome.status == GoldenCaseOutcome::Status::ScenarioChanged) {
+      worst.update(std::numeric_limits<double>::infinity(),
+                   set.cases[i].name + ": scenario changed");
+      r.addRow(set.cases[i].name, "scenario file changed since recording: not compared");
+      continue;
     }
-    r.addRow(set.cases[i].name + " (" + std::to_string(fresh.rows.size()) + " rows)",
-             "worst " + sci(case_worst) + " of tolerance" +
-                 (case_worst_column.empty() ? "" : ": " + case_worst_column));
+    const double fraction = outcome.worstFraction();
+    const std::string first = outcome.firstAbove();
+    worst.update(fraction, set.cases[i].name + (first.empty() ? "" : ", first above: " + first));
+    r.addRow(set.cases[i].name + " (" + std::to_string(outcome.rows) + " rows, revision " +
+                 set.cases[i].revision + ")",
+             "worst " + sci(fraction) + " of tolerance" +
+                 (first.empty() ? "" : ", first above tolerance: " + first));
   }
   r.worst_error = worst.value;
   r.worst_at = worst.where;

@@ -629,6 +629,7 @@ CheckResult checkPrintedEquations(const CheckContext&) {
   r.metric =
       "number of failed verdict criteria (form that holds within tolerance, print wrong "
       "by at least the stated margin where it is wrong, auxiliary facts)";
+  r.unit = "failed criteria";
   r.tolerance = 0.0;
   int failed = 0;
   for (const PrintedEquationAdjudication& a : adjudicatePrintedEquations()) {

@@ -130,13 +130,51 @@ std::string htmlEscape(const std::string& s) {
 }
 
 std::string passText(const CheckResult& r) {
-  if (r.informational && r.passed) return "INFO";
-  return r.passed ? "PASS" : "FAIL";
+  const std::string v = r.verdict();
+  if (v == "not_applicable") return "N/A";
+  std::string upper = v;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return upper;
 }
 
 std::string passClass(const CheckResult& r) {
-  if (r.informational && r.passed) return "info";
-  return r.passed ? "pass" : "fail";
+  const std::string v = r.verdict();
+  return v == "pass" || v == "fail" || v == "info" ? v : "info";
+}
+
+/// The id of a check's section: its name, and the system's file name when there is one.
+std::string anchor(const CheckResult& r) {
+  std::string a = r.name + (r.system.empty() ? "" : "-" + r.system);
+  for (char& c : a)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_') c = '-';
+  return a;
+}
+
+/// The summary's measured value with its unit ("not applicable" or "not measured" instead of
+/// a number that says nothing).
+std::string summaryValue(const CheckResult& r) {
+  if (r.not_applicable) return "not applicable";
+  if (r.changed_input) return "input changed, not compared";
+  if (!std::isfinite(r.worst_error)) return "not measured (see the check)";
+  return formatNumber(r.worst_error) + (r.unit.empty() ? "" : " " + r.unit);
+}
+
+std::string summaryTolerance(const CheckResult& r) {
+  if (r.not_applicable || r.changed_input) return "-";
+  if (r.informational || !std::isfinite(r.tolerance)) return "not judged";
+  return formatNumber(r.tolerance) + (r.unit.empty() ? "" : " " + r.unit);
+}
+
+std::string summaryReason(const CheckResult& r) {
+  return r.not_applicable && !r.notes.empty() ? r.notes.front() : r.metric;
+}
+
+std::string xmlEscape(const std::string& s) {
+  std::string out = htmlEscape(s);
+  std::string clean;
+  for (const char c : out)  // XML 1.0 has no control characters but tab and newline
+    if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') clean += c;
+  return clean;
 }
 
 }  // namespace
@@ -301,12 +339,23 @@ std::string markdownReport(const VerificationRun& run,
      << "| command | `" << mdEscape(m.command) << "` |\n"
      << "| wall time | " << formatNumber(m.seconds) << " s |\n\n";
 
-  md << "## Summary\n\n| check | result | worst error | tolerance | samples | time [s] |\n"
-     << "|---|---|---|---|---|---|\n";
+  if (!run.systems.empty()) {
+    md << "## Systems\n\n| scenario file | sha256 | N (arms) | checks run |\n|---|---|---|---|\n";
+    for (const SystemSummary& s : run.systems)
+      md << "| `" << mdEscape(s.path) << "` | `" << s.sha256 << "` | " << s.arms << " | "
+         << mdEscape(s.checks_run) << " |\n";
+    md << "\n";
+  }
+  md << "## Summary\n\nvalue: the worst measured error of the check in the unit given (a "
+        "relative error, an absolute error in m or N, or a fraction of the tolerance); what it "
+        "measures is in the last column and under the check.\n\n"
+     << "| check | system | result | value | tolerance | samples | time [s] | what the value "
+        "is |\n|---|---|---|---|---|---|---|---|\n";
   for (const CheckResult& r : run.results)
-    md << "| [" << r.name << "](#" << r.name << ") | **" << passText(r) << "** | "
-       << formatNumber(r.worst_error) << " | " << formatNumber(r.tolerance) << " | " << r.samples
-       << " | " << formatNumber(r.seconds) << " |\n";
+    md << "| [" << r.name << "](#" << anchor(r) << ") | "
+       << mdEscape(r.system.empty() ? "built-in" : r.system) << " | **" << passText(r) << "** | "
+       << mdEscape(summaryValue(r)) << " | " << mdEscape(summaryTolerance(r)) << " | " << r.samples
+       << " | " << formatNumber(r.seconds) << " | " << mdEscape(summaryReason(r)) << " |\n";
 
   const auto printed = printedRows(run);
   md << "\n## Printed equations (DESIGN §4)\n\n"
@@ -328,7 +377,8 @@ std::string markdownReport(const VerificationRun& run,
           "COOP_RESULTS_DIR): the rows above are the ones coop verify measures itself.\n";
   md << "\n## Checks\n";
   for (const CheckResult& r : run.results) {
-    md << "\n<a id=\"" << r.name << "\"></a>\n### " << r.name << ": " << passText(r) << "\n\n"
+    md << "\n<a id=\"" << anchor(r) << "\"></a>\n### " << r.name
+       << (r.system.empty() ? "" : " (" + r.system + ")") << ": " << passText(r) << "\n\n"
        << r.title << "\n\n"
        << "- compared: " << r.compared << "\n"
        << "- metric: " << r.metric << "\n"
@@ -397,14 +447,28 @@ std::string htmlReport(const VerificationRun& run,
   meta("mode", m.quick ? "quick (reduced samples)" : "full");
   meta("command", m.command);
   meta("wall time", formatNumber(m.seconds) + " s");
-  h << "</table>\n<h2>Summary</h2>\n<table><tr><th>check</th><th>result</th><th>worst "
-       "error</th><th>tolerance</th><th>samples</th><th>time [s]</th></tr>\n";
+  h << "</table>\n";
+  if (!run.systems.empty()) {
+    h << "<h2>Systems</h2>\n<table><tr><th>scenario file</th><th>sha256</th><th>N "
+         "(arms)</th><th>checks run</th></tr>\n";
+    for (const SystemSummary& s : run.systems)
+      h << "<tr><td><code>" << htmlEscape(s.path) << "</code></td><td><code>" << s.sha256
+        << "</code></td><td class=\"num\">" << s.arms << "</td><td>" << htmlEscape(s.checks_run)
+        << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  h << "<h2>Summary</h2>\n<p>value: the worst measured error of the check in the unit given (a "
+       "relative error, an absolute error in m or N, or a fraction of the tolerance); what it "
+       "measures is in the last column and under the check.</p>\n<table><tr><th>check</th>"
+       "<th>system</th><th>result</th><th>value</th><th>tolerance</th><th>samples</th><th>time "
+       "[s]</th><th>what the value is</th></tr>\n";
   for (const CheckResult& r : run.results)
-    h << "<tr><td><a href=\"#" << r.name << "\">" << htmlEscape(r.name) << "</a></td><td class=\""
-      << passClass(r) << "\">" << passText(r) << "</td><td class=\"num\">"
-      << formatNumber(r.worst_error) << "</td><td class=\"num\">" << formatNumber(r.tolerance)
-      << "</td><td class=\"num\">" << r.samples << "</td><td class=\"num\">"
-      << formatNumber(r.seconds) << "</td></tr>\n";
+    h << "<tr><td><a href=\"#" << anchor(r) << "\">" << htmlEscape(r.name) << "</a></td><td>"
+      << htmlEscape(r.system.empty() ? "built-in" : r.system) << "</td><td class=\"" << passClass(r)
+      << "\">" << passText(r) << "</td><td class=\"num\">" << htmlEscape(summaryValue(r))
+      << "</td><td class=\"num\">" << htmlEscape(summaryTolerance(r)) << "</td><td class=\"num\">"
+      << r.samples << "</td><td class=\"num\">" << formatNumber(r.seconds) << "</td><td>"
+      << htmlEscape(summaryReason(r)) << "</td></tr>\n";
   h << "</table>\n<h2>Printed equations (DESIGN §4)</h2>\n<p>Each suspect spot of the print, "
        "evaluated as printed and in the form that holds, against the truth named in the metric "
        "column.</p>\n<table><tr><th>equation</th><th>spot</th><th>printed form</th><th>error "
@@ -425,8 +489,9 @@ std::string htmlReport(const VerificationRun& run,
          "measures itself.</p>\n";
   h << "<h2>Checks</h2>\n";
   for (const CheckResult& r : run.results) {
-    h << "<h3 id=\"" << r.name << "\">" << htmlEscape(r.name) << " <span class=\"" << passClass(r)
-      << "\">&nbsp;" << passText(r) << "&nbsp;</span></h3>\n"
+    h << "<h3 id=\"" << anchor(r) << "\">" << htmlEscape(r.name)
+      << htmlEscape(r.system.empty() ? "" : " (" + r.system + ")") << " <span class=\""
+      << passClass(r) << "\">&nbsp;" << passText(r) << "&nbsp;</span></h3>\n"
       << "<p>" << htmlEscape(r.title) << "</p>\n<table>\n";
     meta("compared", r.compared);
     meta("metric", r.metric);
@@ -485,6 +550,67 @@ void writeReports(const VerificationRun& run, const std::string& out_directory) 
                       markdownReport(annotated, svgs));
   writeFileAtomically((fs::path(out_directory) / "report.html").string(),
                       htmlReport(annotated, svgs));
+}
+
+// ---------------------------------------------------------------------------------------
+// Machine-readable results
+
+std::string resultsJson(const std::vector<CheckResult>& results, const RunMetadata& metadata) {
+  using json = nlohmann::ordered_json;
+  auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json checks = json::array();
+  bool failed = false;
+  for (const CheckResult& r : results) {
+    failed = failed || !r.passed;
+    json c{{"name", r.name},
+           {"system", r.system},
+           {"verdict", r.verdict()},
+           {"metric", r.metric},
+           {"unit", r.unit},
+           {"value", r.not_applicable || r.changed_input ? json(nullptr) : number(r.worst_error)},
+           {"tolerance", r.informational || r.not_applicable ? json(nullptr) : number(r.tolerance)},
+           {"samples", r.samples},
+           {"worst_at", r.worst_at},
+           {"seconds", r.seconds},
+           {"notes", r.notes}};
+    checks.push_back(c);
+  }
+  json j{{"tool", "coop"},
+         {"command", metadata.command},
+         {"revision", metadata.git_revision},
+         {"date", metadata.date_utc},
+         {"verdict", failed ? "fail" : "pass"},
+         {"checks", checks}};
+  return j.dump(1) + "\n";
+}
+
+std::string junitXml(const std::string& suite, const std::vector<CheckResult>& results) {
+  int failures = 0, skipped = 0;
+  double seconds = 0.0;
+  for (const CheckResult& r : results) {
+    failures += r.passed ? 0 : 1;
+    skipped += r.not_applicable ? 1 : 0;
+    seconds += r.seconds;
+  }
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n<testsuite name=\""
+    << xmlEscape(suite) << "\" tests=\"" << results.size() << "\" failures=\"" << failures
+    << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << seconds << "\">\n";
+  for (const CheckResult& r : results) {
+    x << " <testcase classname=\"" << xmlEscape(r.system.empty() ? "coop" : r.system)
+      << "\" name=\"" << xmlEscape(r.name) << "\" time=\"" << r.seconds << "\">\n";
+    const std::string summary = r.verdict() + ": " + summaryValue(r) + " (tolerance " +
+                                summaryTolerance(r) + "); " + r.metric;
+    if (r.not_applicable)
+      x << "  <skipped message=\"" << xmlEscape(summaryReason(r)) << "\"/>\n";
+    else if (!r.passed)
+      x << "  <failure message=\"" << xmlEscape(summary) << "\">"
+        << xmlEscape(r.worst_at + (r.notes.empty() ? "" : "; " + r.notes.front()))
+        << "</failure>\n";
+    x << "  <system-out>" << xmlEscape(summary) << "</system-out>\n </testcase>\n";
+  }
+  x << "</testsuite>\n</testsuites>\n";
+  return x.str();
 }
 
 }  // namespace coop::verification

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,6 +64,7 @@ struct CheckResult {
   std::string title;     ///< one line for humans
   std::string compared;  ///< what was compared with what
   std::string metric;    ///< what the error measures
+  std::string unit;      ///< the unit of tolerance and worst_error ("" = relative, 1)
   double tolerance = 0.0;
   double worst_error = 0.0;  ///< the largest measured error (same metric as the tolerance)
   std::string worst_at;      ///< where the worst error occurred
@@ -71,6 +73,13 @@ struct CheckResult {
   /// An informational row (reported as INFO, not judged): `passed` then only says that the
   /// measurement itself ran (e.g. the closed loop with noise, whose RMS errors are reported).
   bool informational = false;
+  /// Not applicable to the system checked (passed is then true; the reason is in notes).
+  bool not_applicable = false;
+  /// The input changed since the stored result (a golden case's scenario file): not compared,
+  /// reported as changed (passed is false).
+  bool changed_input = false;
+  /// The system checked: the scenario file (empty: the built-in systems).
+  std::string system;
   double seconds = 0.0;  ///< wall time, set by the runner
   std::vector<ResultRow> rows;
   std::vector<Figure> figures;
@@ -79,13 +88,19 @@ struct CheckResult {
 
   /// passed = (worst_error <= tolerance) and worst_error is finite.
   void judge();
+  /// "pass", "fail", "info", "not_applicable" or "changed".
+  std::string verdict() const;
   void addRow(const std::string& quantity, const std::string& value) {
     rows.push_back({quantity, value});
   }
 };
 
+struct UserSystem;  // user_system.hpp
+
 /// Settings every check receives.
 struct CheckContext {
+  /// The user's system (coop verify SCENARIO); null: the built-in systems.
+  std::shared_ptr<const UserSystem> system;
   bool quick = false;      ///< reduced sample sizes (the CTest run)
   std::uint64_t seed = 1;  ///< base seed; each check derives its own stream from it
   /// Deterministic seed for the check named `name` (independent of the order checks run in).
@@ -130,8 +145,17 @@ struct RunMetadata {
 /// else "unknown").
 RunMetadata collectRunMetadata(const CheckContext& context, const std::string& command);
 
+/// A user's system in the report: the scenario file, its SHA-256, N and the checks run on it.
+struct SystemSummary {
+  std::string path;
+  std::string sha256;
+  int arms = 0;
+  std::string checks_run;
+};
+
 struct VerificationRun {
   RunMetadata metadata;
+  std::vector<SystemSummary> systems;  ///< empty: the built-in systems only
   std::vector<CheckResult> results;
   /// Printed-equation records read from other suites' JSON files (source: the file).
   std::vector<std::pair<std::string, PrintedEquationResult>> external_printed_equations;

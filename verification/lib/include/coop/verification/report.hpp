@@ -33,6 +33,16 @@ std::string markdownReport(const VerificationRun& run,
 std::string htmlReport(const VerificationRun& run,
                        const std::vector<std::pair<std::string, std::string>>& svgs);
 
+/// The results as JSON (`--json`): the run's command, revision, date and verdict, and per check
+/// name, system, verdict (pass, fail, info, not_applicable, changed), metric, unit, value
+/// (worst error; null when not measured), tolerance (null when not judged), samples, worst_at,
+/// seconds, notes.
+std::string resultsJson(const std::vector<CheckResult>& results, const RunMetadata& metadata);
+
+/// The results as JUnit XML (`--junit FILE`): one <testcase> per check (classname: the system),
+/// <failure> when it failed, <skipped> when not applicable.
+std::string junitXml(const std::string& suite, const std::vector<CheckResult>& results);
+
 /// Renders every figure, then writes <dir>/report.md, <dir>/report.html and
 /// <dir>/figures/<id>.svg (each through a temporary name). Creates `out_directory`.
 void writeReports(const VerificationRun& run, const std::string& out_directory);

@@ -1,0 +1,92 @@
+#include "coop/verification/user_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "check_util.hpp"
+#include "coop/io/input_error.hpp"
+#include "coop/sim/scenario_sections.hpp"
+#include "coop/verification/sha256.hpp"
+#include "reference_systems.hpp"
+#include "systems.hpp"
+
+namespace coop::verification {
+
+UserSystem loadUserSystem(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw io::InputError(path, "", "is not a file");
+  UserSystem s;
+  s.path = path;
+  s.label = std::filesystem::path(path).filename().string();
+  s.sha256 = sha256OfFile(path);
+  s.scenario = sim::loadClosedLoopScenario(path);
+  s.model_under_test = s.scenario.model;
+  const control::RasterTaskParameters& task = s.scenario.task;
+  const double extent =
+      std::max({std::abs(task.x_max - task.x_min), std::abs(task.z_step), std::abs(task.depth)});
+  s.position_spread = std::max(0.5 * extent, 0.1);
+  s.speed = 2.0 * s.position_spread;
+  s.angular_speed = 0.5;
+  return s;
+}
+
+namespace detail {
+
+std::vector<SystemFamily> systemFamilies(const CheckContext& context, bool physical) {
+  std::vector<SystemFamily> families;
+  if (context.system) {
+    const std::shared_ptr<const UserSystem> system = context.system;
+    SystemFamily f;
+    f.label = system->label;
+    f.weight = 16;
+    f.models = [system](Rng&) {
+      return ModelPair{system->scenario.model, system->model_under_test};
+    };
+    f.state = [system](Rng& rng) {
+      ObjectState x = system->scenario.simulation.initial_state;
+      x.pose.p += randomVec3(rng, system->position_spread);
+      const Vec3 r = randomVec3(rng, 0.5);
+      x.pose.q = (Quat(Eigen::AngleAxisd(r.norm(), r.normalized())) * x.pose.q).normalized();
+      x.twist.head<3>() = randomVec3(rng, system->speed);
+      x.twist.tail<3>() = randomVec3(rng, system->angular_speed);
+      return x;
+    };
+    const int n = system->scenario.model.numArms();
+    f.input = [n](Rng& rng, const ObjectState& x) { return randomInput(rng, x, n); };
+    families.push_back(f);
+    return families;
+  }
+  for (int n = 1; n <= 8; ++n) {
+    for (const bool anisotropic : {false, true}) {
+      SystemFamily f;
+      f.label = caseName(n, anisotropic);
+      f.anisotropic = anisotropic;
+      f.models = [n, anisotropic, physical](Rng& rng) {
+        const CooperativeModel m =
+            physical ? randomPhysicalModel(rng, n, anisotropic) : randomModel(rng, n, anisotropic);
+        return ModelPair{m, m};
+      };
+      f.state = [](Rng& rng) { return randomState(rng); };
+      f.input = [n](Rng& rng, const ObjectState& x) { return randomInput(rng, x, n); };
+      families.push_back(f);
+    }
+  }
+  return families;
+}
+
+CheckResult notApplicable(const std::string& name, const std::string& title,
+                          const std::string& reason) {
+  CheckResult r;
+  r.name = name;
+  r.title = title;
+  r.not_applicable = true;
+  r.passed = true;
+  r.worst_error = 0.0;
+  r.metric = "not applicable";
+  r.notes.push_back("not applicable: " + reason);
+  return r;
+}
+
+}  // namespace detail
+
+}  // namespace coop::verification

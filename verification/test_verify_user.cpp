@@ -1,0 +1,95 @@
+// `coop verify SCENARIO` on a user's system (verification/lib user_system.hpp): the checks run
+// on the system of fixtures/verify/two_arms.yaml and pass; the same checks with a wrong model
+// under test (the reduced-model code evaluated with a perturbed model, the independent solvers
+// with the scenario's) fail where they compare against an independent solver; SHA-256 against
+// the FIPS 180-4 vectors.
+#include <catch2/catch.hpp>
+#include <iostream>
+#include <memory>
+
+#include "coop/verification/check.hpp"
+#include "coop/verification/checks.hpp"
+#include "coop/verification/data_directory.hpp"
+#include "coop/verification/sha256.hpp"
+#include "coop/verification/user_system.hpp"
+
+using namespace coop;
+using namespace coop::verification;
+
+namespace {
+
+CheckContext userContext(const UserSystem& system) {
+  CheckContext c;
+  c.quick = true;
+  c.seed = 20240615;
+  c.system = std::make_shared<const UserSystem>(system);
+  return c;
+}
+
+void show(const CheckResult& r) {
+  std::cout << "[" << r.name << "] " << r.verdict() << " worst " << r.worst_error << " " << r.unit
+            << " (tolerance " << r.tolerance << ", " << r.samples << " samples) at " << r.worst_at
+            << "\n";
+}
+
+/// The scenario's system with the object's mass 1 % off in the model under test.
+UserSystem withWrongMass(UserSystem system) {
+  const CooperativeModel& m = system.scenario.model;
+  ObjectParameters object = m.object;
+  object.mass *= 1.01;
+  system.model_under_test = makeCooperativeModel(object, m.arms, m.gravity);
+  return system;
+}
+
+}  // namespace
+
+TEST_CASE("verify: SHA-256 of the FIPS 180-4 test vectors", "[verify][sha256]") {
+  CHECK(sha256Hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(sha256Hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+        "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  CHECK(sha256Hex(std::string(1000000, 'a')) ==
+        "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  // 55 and 56 bytes: the padding needs one more block.
+  CHECK(sha256Hex(std::string(55, 'a')) ==
+        "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
+  CHECK(sha256Hex(std::string(56, 'a')) ==
+        "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a");
+}
+
+TEST_CASE("verify: the model checks pass on a user's 2-arm system", "[verify][user]") {
+  const UserSystem system = loadUserSystem(fixturePath("verify/two_arms.yaml"));
+  REQUIRE(system.scenario.model.numArms() == 2);
+  CHECK(system.sha256.size() == 64);
+  const CheckContext context = userContext(system);
+  for (auto check : {checkReducedVsNewtonEuler, checkReducedVsReference, checkCoriolisSkewSymmetry,
+                     checkAppendixB, checkToolJacobian, checkGraspMatrix, checkEnergyConservation,
+                     checkPassivity}) {
+    const CheckResult r = check(context);
+    show(r);
+    CHECK(r.samples > 0);
+    CHECK(r.passed);
+    CHECK_FALSE(r.not_applicable);
+  }
+  const CheckResult theorem1 = checkTheorem1Regulation(context);
+  CHECK(theorem1.not_applicable);
+  CHECK(theorem1.passed);
+  CHECK_THAT(theorem1.notes.front(), Catch::Matchers::Contains("not a regulation"));
+}
+
+TEST_CASE("verify: a wrong model under test fails the comparisons with independent solvers",
+          "[verify][user]") {
+  const UserSystem system = withWrongMass(loadUserSystem(fixturePath("verify/two_arms.yaml")));
+  const CheckContext context = userContext(system);
+  // Against the Newton-Euler solve and Simbody, both with the scenario's true mass: fail.
+  for (auto check : {checkReducedVsNewtonEuler, checkReducedVsReference}) {
+    const CheckResult r = check(context);
+    show(r);
+    CHECK_FALSE(r.passed);
+    CHECK(r.worst_error > 1e-4);
+  }
+  // Self-consistency of the model (its own H and C) does not see a wrong parameter: it passes.
+  const CheckResult skew = checkCoriolisSkewSymmetry(context);
+  show(skew);
+  CHECK(skew.passed);
+}
