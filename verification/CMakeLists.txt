@@ -98,6 +98,12 @@ if(TARGET coop_verification)  # the `coop` target (app/) is defined after this f
   add_test(NAME verify_quick COMMAND coop verify --quick --out ${CMAKE_BINARY_DIR}/verify-quick
                                      --results ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(verify_quick PROPERTIES TIMEOUT 300)
+  # `coop verify --quick SCENARIO` on a user's 2-arm system: every applicable check passes.
+  add_test(NAME verify_user_quick
+           COMMAND coop verify --quick ${CMAKE_BINARY_DIR}/share/coop/fixtures/verify/two_arms.yaml
+                   --out ${CMAKE_BINARY_DIR}/verify-user-quick
+                   --junit ${CMAKE_BINARY_DIR}/verify-user-quick/junit.xml)
+  set_tests_properties(verify_user_quick PROPERTIES TIMEOUT 300)
   # The golden regression: the built-in golden set (fixtures/golden of the build tree's data
   # directory) re-simulated, every case in full (about 20 s); exit 1 on a difference above
   # tolerance.

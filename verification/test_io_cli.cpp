@@ -281,19 +281,12 @@ TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed 
 
 namespace {
 
-/// The lines of a text file with `key: value` replaced where the line starts with `key:`
-/// (after indentation).
-std::string withYamlValue(const std::string& text, const std::string& key,
-                          const std::string& value) {
-  std::istringstream lines(text);
-  std::string line, out;
-  while (std::getline(lines, line)) {
-    const auto start = line.find_first_not_of(' ');
-    if (start != std::string::npos && line.compare(start, key.size() + 1, key + ":") == 0)
-      line = line.substr(0, start) + key + ": " + value;
-    out += line + "\n";
-  }
-  return out;
+/// The scenario text with the object's mass 4.0 kg made 0.1 % heavier.
+std::string heavierObject(std::string text) {
+  const std::string line = "\n  mass: 4.0\n";
+  const auto at = text.find(line);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, line.size(), "\n  mass: 4.004\n");
 }
 
 }  // namespace
@@ -333,7 +326,7 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
   // place of two_arms.csv: check fails (exit 1), naming the columns and the first time above
   // tolerance, and only that case.
   const std::string heavy = dir.path() + "/heavy.yaml";
-  std::ofstream(heavy) << withYamlValue(original, "mass", "4.004");
+  std::ofstream(heavy) << heavierObject(original);
   REQUIRE(runCoop("golden record " + shellQuoted(heavy) + " --dir " + shellQuoted(golden) +
                   " --plant reduced --duration 3 --rate 20")
               .exit_code == 0);
@@ -342,8 +335,15 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
   const CommandResult regression = runCoop("golden check " + shellQuoted(golden));
   INFO(regression.out << regression.err);
   CHECK(regression.exit_code == 1);
-  CHECK(regression.out.find("two_arms.csv                tool_y") != std::string::npos);
-  CHECK(regression.out.find("ABOVE TOLERANCE") != std::string::npos);
+  // Every line above tolerance names the case's file and a column; no other case's line is.
+  std::istringstream lines(regression.out);
+  int above = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find("ABOVE TOLERANCE") == std::string::npos) continue;
+    ++above;
+    CHECK(line.rfind("  two_arms.csv ", 0) == 0);
+  }
+  CHECK(above > 0);
   CHECK(regression.out.find("REGRESSION: first above tolerance: ") != std::string::npos);
   CHECK(regression.err.find("1 case(s) above tolerance, 0 case(s) with a changed") !=
         std::string::npos);
@@ -360,7 +360,7 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
   CHECK(runCoop("golden check " + shellQuoted(golden)).exit_code == 0);
 
   // An edited scenario file: its cases are reported as changed, not compared (exit 1).
-  std::ofstream(scenario) << withYamlValue(original, "mass", "4.004");
+  std::ofstream(scenario) << heavierObject(original);
   const std::string junit = dir.path() + "/golden.xml";
   const CommandResult changed =
       runCoop("golden check " + shellQuoted(golden) + " --junit " + shellQuoted(junit));
@@ -414,8 +414,7 @@ TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit
     refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv",
             "column tool_q where the manifest has tool_x");
     std::ofstream(golden + "/two_arms.csv") << csv.substr(0, csv.size() - 20);
-    refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv",
-            "truncated");
+    refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv", "truncated");
   }
   // A refused update or record leaves every file as it was.
   std::ofstream(golden + "/two_arms.csv") << csv;

@@ -370,8 +370,14 @@ std::vector<std::vector<double>> readCsvRows(const std::string& path,
     throw io::InputError(path, "",
                          "missing (named by the manifest; coop golden update "
                          "re-records it)");
-  std::ifstream in(path);
-  if (!in) throw io::InputError(path, "", "cannot be read");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw io::InputError(path, "", "cannot be read");
+  std::ostringstream whole;
+  whole << file.rdbuf();
+  const std::string content = whole.str();
+  if (!content.empty() && content.back() != '\n')
+    throw io::InputError(path, "", "truncated: the last row has no line end");
+  std::istringstream in(content);
   std::string line;
   bool header = false;
   std::vector<std::vector<double>> rows;
@@ -580,7 +586,6 @@ GoldenTrajectory simulateGoldenCase(const GoldenCase& golden_case, const std::st
 }
 
 GoldenSet readGoldenSet(const std::string& directory) {
-  if (!fs::is_directory(directory)) throw io::InputError(directory, "", "is not a directory");
   const std::string manifest_path = (fs::path(directory) / "manifest.json").string();
   if (!fs::is_regular_file(manifest_path))
     throw io::InputError(manifest_path, "",
