@@ -25,8 +25,7 @@ if(TRUE)
   target_link_libraries(coop_verification PUBLIC coop_sim coop_reference PRIVATE coop_test_support)
   target_compile_definitions(
     coop_verification PRIVATE COOP_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-                              COOP_GIT_REVISION="${COOP_CONFIGURE_GIT_REVISION}"
-                              COOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                              COOP_GIT_REVISION="${COOP_CONFIGURE_GIT_REVISION}")
 endif()
 
 if(NOT COOP_BUILD_TESTS)
@@ -88,9 +87,17 @@ if(TARGET coop_verification)  # the `coop` target (app/) is defined after this f
   add_test(NAME verify_quick COMMAND coop verify --quick --out ${CMAKE_BINARY_DIR}/verify-quick
                                      --results ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(verify_quick PROPERTIES TIMEOUT 300)
-  # The golden regression (issue 5): the reference plant against fixtures/golden, every case in
-  # full (about 20 s); exit 1 on a difference above tolerance.
-  add_test(NAME golden_compare COMMAND coop golden --dir ${PROJECT_SOURCE_DIR}/fixtures/golden)
+  # `coop verify --quick SCENARIO` on a user's 2-arm system: every applicable check passes.
+  add_test(NAME verify_user_quick
+           COMMAND coop verify --quick ${CMAKE_BINARY_DIR}/share/coop/fixtures/verify/two_arms.yaml
+                   --out ${CMAKE_BINARY_DIR}/verify-user-quick
+                   --junit ${CMAKE_BINARY_DIR}/verify-user-quick/junit.xml)
+  set_tests_properties(verify_user_quick PROPERTIES TIMEOUT 300)
+  # The golden regression: the built-in golden set (fixtures/golden of the build tree's data
+  # directory) re-simulated, every case in full (about 20 s); exit 1 on a difference above
+  # tolerance.
+  add_test(NAME golden_compare COMMAND coop golden check
+                                       ${CMAKE_BINARY_DIR}/share/coop/fixtures/golden)
   set_tests_properties(golden_compare PROPERTIES TIMEOUT 300)
 endif()
 # The study layer's suite (sweep files, run directories, collect, Slurm scripts).
