@@ -40,6 +40,19 @@ endif()
 
 include(GNUInstallDirs)
 
+# The fuzzing build (scripts/fuzz.sh, clang): only the layers the libFuzzer target needs, all
+# instrumented for coverage and with ASan + UBSan.
+option(COOP_FUZZ "Build only the libFuzzer target fuzz/ (clang)" OFF)
+if(COOP_FUZZ)
+  add_compile_options(-g -fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  foreach(layer model io fuzz)
+    add_subdirectory(${layer})
+  endforeach()
+  return()
+endif()
+
 # Layers, bottom up, one folder and one target each (docs/design.md): model (Eigen only) <-
 # control (the controller; Eigen + model) and io (scenario files; yaml-cpp + model) <-
 # reference (Simbody) <- sim (plants, closed loop, outputs) <- verification <- app (the `coop`

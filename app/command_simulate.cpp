@@ -6,13 +6,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include "cli_values.hpp"
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/io/interrupt.hpp"
+#include "coop/io/safe_write.hpp"
 #include "coop/sim/output.hpp"
+#include "coop/sim/run_limits.hpp"
 #include "coop/sim/scenario_sections.hpp"
 
 namespace coop::cli {
@@ -23,25 +28,42 @@ struct SimulateOptions {
   std::string scenario_path;
   std::string plant = "reduced";
   std::string out = "simulation";
-  long long seed = -1;  // < 0: the scenario's noise.seed
-  std::string noise;    // empty: the scenario's noise.enabled
-  double duration = -1.0;
+  std::string seed;      // empty: the scenario's noise.seed
+  std::string noise;     // empty: the scenario's noise.enabled
+  std::string duration;  // empty: the scenario's simulation.duration
 };
 
 void runSimulateCommand(const SimulateOptions& o) {
+  // Command-line numbers first, read like file keys (cli_values.hpp).
+  const double duration =
+      o.duration.empty() ? -1.0 : optionNumber("--duration", o.duration, 1e-9, sim::kMaxDuration);
+  const long long seed =
+      o.seed.empty() ? -1
+                     : optionInteger("--seed", o.seed, 0, std::numeric_limits<long long>::max());
   sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(o.scenario_path);
   const sim::PlantKind kind =
       o.plant == "reference" ? sim::PlantKind::Reference : sim::PlantKind::Reduced;
   sim::RunOptions run;
-  run.duration = o.duration > 0.0 ? o.duration : scenario.simulation.duration;
+  run.duration = duration > 0.0 ? duration : scenario.simulation.duration;
   run.noise = o.noise.empty() ? scenario.noise.enabled : o.noise == "on";
-  run.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : scenario.noise.seed;
+  run.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : scenario.noise.seed;
+  sim::checkRunSize(scenario, run, o.scenario_path,
+                    duration > 0.0 ? "--duration" : o.scenario_path);
+  for (const std::string& w : sim::impedanceStabilityWarnings(scenario, o.scenario_path))
+    std::cerr << "coop simulate: warning: " << w << '\n';
 
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out))
-    throw std::runtime_error("cannot create the output directory " + o.out);
+  // The files of a set; the previous set in --out is replaced as a whole (coop/io/safe_write.hpp).
+  const std::string csv = "trajectory.csv", summary_file = "summary.json";
+  std::vector<std::string> owned{csv, summary_file};
+  for (const sim::FigureSpec& f : sim::paperFigures()) owned.push_back(f.file);
+  const io::InterruptGuard interrupts;  // SIGINT/SIGTERM: stop, keep what is complete
+  std::unique_ptr<io::OutputSet> output;
+  try {
+    output = std::make_unique<io::OutputSet>(o.out, owned);
+  } catch (const std::runtime_error& e) {
+    throw io::InputError("--out", "", e.what());
+  }
 
   const bool terminal = isatty(STDERR_FILENO) == 1;
   if (terminal)
@@ -56,21 +78,33 @@ void runSimulateCommand(const SimulateOptions& o) {
   if (terminal) std::fprintf(stderr, "\r%60s\r", "");
 
   const sim::RunDescription description{o.scenario_path};
-  const std::string csv = "trajectory.csv";
-  sim::writeTrajectoryCsv((fs::path(o.out) / csv).string(), scenario, result, description);
+  sim::writeTrajectoryCsv(output->stagedPath(csv), scenario, result, description);
   std::vector<std::string> files{csv};
   std::string figure_error;
-  try {
-    for (const std::string& f : sim::writeFigures(o.out, csv, scenario, result)) files.push_back(f);
-  } catch (const std::exception& e) {
-    figure_error = e.what();
-    for (const sim::FigureSpec& f : sim::paperFigures())  // no stale figures of an older run
-      fs::remove(fs::path(o.out) / f.file, ec);
-    std::cerr << "coop simulate: warning: no figures: " << figure_error << '\n';
+  if (io::interruptSignal() == 0) {
+    try {
+      for (const std::string& f : sim::writeFigures(output->staging(), csv, scenario, result))
+        files.push_back(f);
+    } catch (const std::exception& e) {
+      figure_error = e.what();
+      files.resize(1);
+      if (io::interruptSignal() == 0)
+        std::cerr << "coop simulate: warning: no figures: " << figure_error << '\n';
+    }
   }
-  files.push_back("summary.json");
-  const auto summary = sim::summaryJson(scenario, result, description, files, figure_error);
-  sim::writeFileAtomically((fs::path(o.out) / "summary.json").string(), summary.dump(2) + "\n");
+  files.push_back(summary_file);
+  sim::RunResult described = result;
+  if (const int signal = io::interruptSignal(); signal != 0 && described.complete) {
+    described.complete = false;  // interrupted while drawing: the set lacks its figures
+    described.failure = "interrupted by " + io::signalName(signal) + " while drawing the figures";
+  }
+  const auto summary = sim::summaryJson(scenario, described, description, files, figure_error);
+  sim::writeFileAtomically(output->stagedPath(summary_file), summary.dump(2) + "\n");
+  output->commit(files, summary_file);
+  if (const int signal = io::interruptSignal(); signal != 0)
+    throw io::Interrupted(signal, "simulation interrupted by " + io::signalName(signal) + " (" +
+                                      described.failure + "; what was computed is in " + o.out +
+                                      ", marked incomplete)");
 
   if (!result.complete)
     throw std::runtime_error("simulation stopped at t = " + std::to_string(result.end_time) +
@@ -97,13 +131,12 @@ void registerSimulateCommand(CLI::App& app) {
   cmd->add_option("--plant", options->plant, "plant: reduced (Eq. 13) or reference (Simbody)")
       ->check(CLI::IsMember({"reduced", "reference"}));
   cmd->add_option("--out", options->out, "output directory (created)");
-  cmd->add_option("--seed", options->seed, "noise seed (default: the scenario's noise.seed)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", options->seed,
+                  "noise seed, a whole number 0 to 2^63-1 (default: the scenario's noise.seed)");
   cmd->add_option("--noise", options->noise, "on or off (default: the scenario's noise.enabled)")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--duration", options->duration,
-                  "simulated time [s] (default: the scenario's simulation.duration)")
-      ->check(CLI::PositiveNumber);
+                  "simulated time [s] (default: the scenario's simulation.duration)");
   cmd->callback([options] { runSimulateCommand(*options); });
 }
 

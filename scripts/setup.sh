@@ -6,7 +6,8 @@ set -euo pipefail
 packages=(build-essential cmake git ccache pkg-config
   libsimbody-dev libeigen3-dev libboost-dev catch2 libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev gnuplot-nox libbenchmark-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest doxygen)
+  pybind11-dev python3-dev python3-numpy python3-pytest doxygen
+  clang-14 libfuzzer-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

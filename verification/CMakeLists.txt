@@ -18,8 +18,7 @@ if(TRUE)
   set_target_properties(coop_verification PROPERTIES EXPORT_NAME verification)
   target_include_directories(coop_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib/include)
   target_link_libraries(coop_verification PUBLIC coop_sim coop_reference coop_test_support)
-  # The git revision at configure time: the report's fallback when git is not available at run
-  # time (read-only command).
+  # The git revision at configure time, shown in the report (no program is run at run time).
   execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                   OUTPUT_VARIABLE coop_configure_git_revision OUTPUT_STRIP_TRAILING_WHITESPACE
                   ERROR_QUIET RESULT_VARIABLE coop_git_result)

@@ -1,8 +1,6 @@
 // `coop eval` through the binary (issue 2): the JSON it prints equals the library's evaluation
 // of the same files, the paper's start is an equilibrium, and bad input exits 2 with one line on
 // stderr and nothing on stdout.
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -25,18 +23,6 @@ using namespace coop::io::test;
 
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string shellQuoted(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
 std::string readWholeFile(const std::string& path) {
   std::ifstream in(path);
   std::ostringstream text;
@@ -44,28 +30,8 @@ std::string readWholeFile(const std::string& path) {
   return text.str();
 }
 
-/// Runs the coop binary with `arguments` (already shell-quoted), capturing stdout, stderr and
-/// the exit code.
-CommandResult runCoop(const std::string& arguments) {
-  ScratchDirectory dir;
-  const std::string err_path = dir.path() + "/stderr.txt";
-  const std::string command =
-      shellQuoted(COOP_BINARY) + " " + arguments + " 2>" + shellQuoted(err_path);
-  CommandResult result;
-  FILE* pipe = popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
-  const int status = pclose(pipe);
-  REQUIRE(WIFEXITED(status));
-  result.exit_code = WEXITSTATUS(status);
-  result.err = readWholeFile(err_path);
-  return result;
-}
-
 CommandResult runEval(const std::string& scenario, const std::string& state) {
-  return runCoop("eval " + shellQuoted(scenario) + " --state " + shellQuoted(state));
+  return runCoop({"eval", scenario, "--state", state});
 }
 
 template <int Rows, int Cols>
@@ -238,7 +204,7 @@ TEST_CASE("coop eval: bad input exits 2 with one line on stderr and nothing on s
     CHECK_THAT(run.err, Catch::Matchers::Contains(broken + ": line "));
   }
   SECTION("a command line without --state is a usage error") {
-    const CommandResult run = runCoop("eval " + shellQuoted(paperScenarioPath()));
+    const CommandResult run = runCoop({"eval", paperScenarioPath()});
     CHECK(run.exit_code == 2);
     CHECK(run.out.empty());
     CHECK_THAT(run.err, Catch::Matchers::Contains("--state"));
@@ -248,7 +214,7 @@ TEST_CASE("coop eval: bad input exits 2 with one line on stderr and nothing on s
 TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed value",
           "[io][cli][golden]") {
   ScratchDirectory dir;
-  const CommandResult missing = runCoop("golden --dir " + shellQuoted(dir.path() + "/none"));
+  const CommandResult missing = runCoop({"golden", "--dir", dir.path() + "/none"});
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("manifest.json") != std::string::npos);
 
@@ -270,7 +236,7 @@ TEST_CASE("CLI: coop golden refuses a missing golden set and fails on a changed 
     text += line + "\n";
   }
   std::ofstream(csv) << text;
-  const CommandResult changed = runCoop("golden --quick --dir " + shellQuoted(copy));
+  const CommandResult changed = runCoop({"golden", "--quick", "--dir", copy});
   CHECK(changed.exit_code == 1);
   CHECK(changed.out.find("random_n1_smooth.csv        p_x") != std::string::npos);
   CHECK(changed.out.find("ABOVE TOLERANCE") != std::string::npos);

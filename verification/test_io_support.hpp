@@ -10,8 +10,10 @@
 #include <random>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include "coop/io/input_error.hpp"
+#include "coop/io/process.hpp"
 
 #ifndef COOP_FIXTURES_DIR
 #error "COOP_FIXTURES_DIR must be defined by the build (verification/CMakeLists.txt)"
@@ -96,5 +98,33 @@ inline void checkInputError(const InputError& error, const std::string& file,
   CHECK(std::string(error.what()) ==
         (key.empty() ? file + ": " + error.reason() : file + ": " + key + ": " + error.reason()));
 }
+
+#ifdef COOP_BINARY
+/// What the coop binary did: its exit code, stdout and stderr.
+struct CommandResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs the coop binary with `arguments` as its argument vector (no shell), with extra
+/// environment entries `NAME=value`, in `working_directory` (empty: the test's), calling
+/// `on_start` with its process id once started.
+inline CommandResult runCoop(const std::vector<std::string>& arguments,
+                             const std::vector<std::string>& environment = {},
+                             const std::string& working_directory = "",
+                             std::function<void(int pid)> on_start = {}) {
+  std::vector<std::string> argv{COOP_BINARY};
+  argv.insert(argv.end(), arguments.begin(), arguments.end());
+  ProcessOptions options;
+  options.environment = environment;
+  options.working_directory = working_directory;
+  options.on_start = std::move(on_start);
+  options.stop_on_interrupt = false;
+  const ProcessResult run = runProcess(argv, options);
+  REQUIRE(run.term_signal == 0);
+  return {run.exit_code, run.out, run.err};
+}
+#endif
 
 }  // namespace coop::io::test

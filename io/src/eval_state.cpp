@@ -36,7 +36,11 @@ void readArmWrenchList(const YamlValue& list, std::vector<Vec6>& wrenches) {
 }  // namespace
 
 EvalState loadState(const std::string& path, const CooperativeModel& model) {
-  const YamlValue root = loadYamlFile(path);
+  return readState(loadYamlFile(path), model);
+}
+
+EvalState readState(const YamlValue& root, const CooperativeModel& model) {
+  const std::string& path = root.file();
   root.refuseUnknownKeys({"object", "desired", "arm_wrenches", "tool_wrench", "object_disturbance",
                           "arm_disturbances"});
   EvalState state{path, ObjectState{}, CooperativeInput(model.numArms())};

@@ -69,7 +69,11 @@ const std::vector<std::string>& scenarioSectionsReadElsewhere() {
 }
 
 Scenario loadScenario(const std::string& path) {
-  const YamlValue root = loadYamlFile(path);
+  return readScenario(loadYamlFile(path));
+}
+
+Scenario readScenario(const YamlValue& root) {
+  const std::string& path = root.file();
   std::vector<std::string> known = {"gravity", "object", "arms"};
   known.insert(known.end(), scenarioSectionsReadElsewhere().begin(),
                scenarioSectionsReadElsewhere().end());

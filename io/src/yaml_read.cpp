@@ -1,11 +1,13 @@
 #include "coop/io/yaml_read.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <Eigen/Eigenvalues>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -122,25 +124,98 @@ void YamlValue::refuseUnknownKeys(const std::vector<std::string>& known) const {
 // ---------------------------------------------------------------------------------------
 // Files
 
-YamlValue loadYamlFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(path, "", "cannot read: is a directory, not a file");
+namespace {
+
+/// Refuses what the YAML spec does not allow in a stream (malformed UTF-8, control characters
+/// other than tab, line feed and carriage return) before yaml-cpp sees it: yaml-cpp 0.7 can
+/// loop without end on such bytes (found by fuzzing, docs/security.md).
+void refuseNonYamlText(const std::string& text, const std::string& path) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    std::size_t length = 1;
+    if (c >= 0xC2 && c <= 0xDF)
+      length = 2;
+    else if (c >= 0xE0 && c <= 0xEF)
+      length = 3;
+    else if (c >= 0xF0 && c <= 0xF4)
+      length = 4;
+    else if (c >= 0x80 || (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F)
+      throw InputError(
+          path, "line " + std::to_string(line),
+          "not YAML text: byte " + std::to_string(c) + " (a control character or malformed UTF-8)");
+    if (length > 1) {
+      bool ok = i + length <= text.size();
+      for (std::size_t k = 1; ok && k < length; ++k)
+        ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+      if (!ok)
+        throw InputError(path, "line " + std::to_string(line), "not YAML text: malformed UTF-8");
+    }
+    i += length;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
-  YAML::Node root;
+}
+
+}  // namespace
+
+std::string readInputFile(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO does not wait for a writer (it is refused below anyway).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
+  struct stat info {};
+  std::string text;
   try {
-    root = YAML::Load(text.str());
+    if (::fstat(fd, &info) != 0)
+      throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
+    if (S_ISDIR(info.st_mode))
+      throw InputError(path, "", "cannot read: is a directory, not a file");
+    if (!S_ISREG(info.st_mode))
+      throw InputError(path, "", "cannot read: not a regular file (a device, FIFO or socket)");
+    if (info.st_size > static_cast<off_t>(kMaxInputFileBytes))
+      throw InputError(path, "",
+                       "the file is " + std::to_string(info.st_size) +
+                           " bytes, above the limit of " + std::to_string(kMaxInputFileBytes) +
+                           " (16 MiB)");
+    char buffer[65536];
+    for (;;) {  // bounded even if the file grows while it is read
+      const ssize_t n = ::read(fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
+      if (n == 0) break;
+      text.append(buffer, static_cast<std::size_t>(n));
+      if (text.size() > kMaxInputFileBytes)
+        throw InputError(path, "",
+                         "the file grew above the limit of " + std::to_string(kMaxInputFileBytes) +
+                             " bytes (16 MiB)");
+    }
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  return text;
+}
+
+YamlValue loadYamlFile(const std::string& path) {
+  return parseYamlText(readInputFile(path), path);
+}
+
+YamlValue parseYamlText(const std::string& text, const std::string& path) {
+  refuseNonYamlText(text, path);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(
         path,
         "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1),
         "YAML syntax error: " + e.msg);
   }
+  if (documents.size() > 1)
+    throw InputError(path, "",
+                     "the file holds " + std::to_string(documents.size()) +
+                         " YAML documents ('---'); expected one");
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root || root.IsNull()) throw InputError(path, "", "the file is empty");
   return YamlValue(root, path, "");
 }
@@ -191,6 +266,30 @@ long long readInteger(const YamlValue& value) {
   if (!node.IsScalar() || !YAML::convert<long long>::decode(node, n)) {
     value.fail("expected a whole number, got " + describeYamlNode(node));
   }
+  return n;
+}
+
+namespace {
+
+template <class T>
+std::string rangeText(T low, T high) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "must be within [" << low << ", " << high << "]";
+  return s.str();
+}
+
+}  // namespace
+
+double readScalarWithin(const YamlValue& value, double low, double high) {
+  const double x = readScalar(value);
+  if (!(x >= low && x <= high)) value.fail(rangeText(low, high));
+  return x;
+}
+
+long long readIntegerWithin(const YamlValue& value, long long low, long long high) {
+  const long long n = readInteger(value);
+  if (n < low || n > high) value.fail(rangeText(low, high));
   return n;
 }
 

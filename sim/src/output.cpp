@@ -1,32 +1,17 @@
 #include "coop/sim/output.hpp"
 
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "coop/control/task.hpp"
+#include "coop/io/interrupt.hpp"
+#include "coop/io/process.hpp"
 
 namespace coop::sim {
 
 namespace fs = std::filesystem;
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
-}
 
 namespace {
 
@@ -222,43 +207,36 @@ std::string plotCommands(int number, const std::string& csv, const ClosedLoopSce
 
 std::vector<std::string> writeFigures(const std::string& directory, const std::string& csv_file,
                                       const ClosedLoopScenario& scenario, const RunResult& r) {
+  if (csv_file.find_first_of("'/\\\n") != std::string::npos)
+    throw std::invalid_argument("writeFigures: the CSV must be a plain file name in the directory");
   std::ostringstream script;
   script << "set datafile separator ','\nset encoding utf8\nset grid\n";
   const std::string suffix = std::string(" (") + plantName(r.plant) + " plant, noise " +
                              (r.noise ? "on" : "off") + (r.complete ? "" : ", INCOMPLETE") + ")";
+  // gnuplot runs in `directory` and the script names only the fixed file names below: no
+  // path (user text) reaches gnuplot's parser or a shell.
   std::vector<std::string> written;
   for (const FigureSpec& f : paperFigures()) {
-    const std::string out = (fs::path(directory) / f.file).string();
     script << "reset\nset datafile separator ','\nset grid\n"
            << "set terminal svg size 900,540 font 'sans,13' background '#ffffff'\n"
-           << "set output '" << out << ".tmp'\n"
+           << "set output '" << f.file << ".tmp'\n"
            << "set title \"Figure " << f.number << ". " << f.caption << suffix << "\"\n"
-           << plotCommands(f.number, (fs::path(directory) / csv_file).string(), scenario)
-           << "unset output\n";
-    written.push_back(out);
+           << plotCommands(f.number, csv_file, scenario) << "unset output\n";
+    written.push_back((fs::path(directory) / f.file).string());
   }
-  // gnuplot's messages go to a log beside the figures, shown only when it fails.
-  const std::string log = (fs::path(directory) / "gnuplot.log.tmp").string();
-  FILE* gp = popen(("gnuplot > '" + log + "' 2>&1").c_str(), "w");
-  if (!gp) throw std::runtime_error("cannot run gnuplot");
-  const std::string text = script.str();
-  std::fwrite(text.data(), 1, text.size(), gp);
-  const int status = pclose(gp);
-  std::string messages;
-  {
-    std::ifstream in(log);
-    std::getline(in, messages, '\0');
-  }
+  io::ProcessOptions gnuplot;
+  gnuplot.input = script.str();
+  gnuplot.working_directory = directory;
+  const io::ProcessResult run = io::runProcess({"gnuplot"}, gnuplot);
+  std::string messages = run.out + run.err;
   for (char& c : messages)
     if (c == '\n' || c == '\r') c = ' ';
-  std::error_code ignored;
-  fs::remove(log, ignored);
-  if (status != 0)
-    throw std::runtime_error("gnuplot failed (exit status " +
-                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : status) +
-                             (messages.empty() ? std::string("; is gnuplot installed?")
-                                               : "): " + messages.substr(0, 400)) +
-                             (messages.empty() ? ")" : ""));
+  if (run.exit_code != 0)
+    throw std::runtime_error(
+        "gnuplot failed (" +
+        (run.exit_code >= 0 ? "exit status " + std::to_string(run.exit_code)
+                            : io::signalName(run.term_signal)) +
+        (messages.empty() ? std::string(")") : "): " + messages.substr(0, 400)));
   std::vector<std::string> files;
   for (const std::string& out : written) {
     std::error_code ec;

@@ -33,6 +33,11 @@ namespace {
 
 using StateVector = ReducedPlant::StateVector;
 
+/// Stops a run that would hang: a step below this floor [s], or more derivative evaluations
+/// than this in one control period (the paper's scenario needs about 4).
+constexpr double kMinStep = 1e-12;
+constexpr long kMaxEvaluationsPerPeriod = 20000;
+
 /// Bogacki-Shampine 3(2) (Bogacki & Shampine 1989): c = [0, 1/2, 3/4, 1], a = [1/2; 0, 3/4;
 /// 2/9, 1/3, 4/9], b = [2/9, 1/3, 4/9, 0], embedded 2nd order b* = [7/24, 1/4, 1/3, 1/8]; odeint
 /// takes the error weights b - b*.
@@ -206,13 +211,23 @@ void ReducedPlant::advanceTo(double t_end) {
         if constexpr (std::is_same_v<std::decay_t<decltype(controlled)>, Stepper::Dopri5>)
           controlled.reset();
         int rejected_in_a_row = 0;
+        const auto evaluations_at_start = evaluations_;
         while (t < t_end) {
+          if (evaluations_ - evaluations_at_start > kMaxEvaluationsPerPeriod)
+            throw std::runtime_error(
+                "reduced plant: more than " + std::to_string(kMaxEvaluationsPerPeriod) +
+                " derivative evaluations in one control period at t = " + std::to_string(t) +
+                " s (too stiff for the control rate and tolerances)");
           const double remaining = t_end - t;
           const bool last = dt >= remaining * (1.0 - 1e-12);
           double trial = last ? remaining : dt;
           const odeint::controlled_step_result result = controlled.try_step(system, x_, t, trial);
           if (result == odeint::success) {
             rejected_in_a_row = 0;
+            for (double v : x_)
+              if (!std::isfinite(v))
+                throw std::runtime_error(
+                    "reduced plant: non-finite state at t = " + std::to_string(t) + " s");
             if (last) {
               t = t_end;
               dt = std::max(dt, trial);  // a clipped last step must not shrink the next period's
@@ -221,9 +236,10 @@ void ReducedPlant::advanceTo(double t_end) {
             }
           } else {
             dt = trial;
-            if (++rejected_in_a_row > 200 || !(dt > 1e-14))
-              throw std::runtime_error(
-                  "reduced plant: step size underflow at t = " + std::to_string(t) + " s");
+            if (++rejected_in_a_row > 200 || !(dt > kMinStep) || t + dt == t)
+              throw std::runtime_error("reduced plant: step size below the floor of " +
+                                       std::to_string(kMinStep) + " s at t = " + std::to_string(t) +
+                                       " s");
           }
         }
       },

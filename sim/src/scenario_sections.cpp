@@ -134,8 +134,11 @@ void readSimulation(const YamlValue& v, SimulationParameters& p, AcceptanceParam
   }
   const YamlValue reference = v.at("reference");
   reference.refuseUnknownKeys({"accuracy", "constraint_tolerance"});
-  p.reference.accuracy = io::readPositiveScalar(reference.at("accuracy"));
-  p.reference.constraint_tolerance = io::readPositiveScalar(reference.at("constraint_tolerance"));
+  // Simbody asserts (aborts) on a constraint tolerance above 1 and cannot reach an accuracy
+  // below double precision: refused here, naming the key.
+  p.reference.accuracy = io::readScalarWithin(reference.at("accuracy"), 1e-14, 0.5);
+  p.reference.constraint_tolerance =
+      io::readScalarWithin(reference.at("constraint_tolerance"), 1e-14, 1.0);
   a = readAcceptance(v.at("acceptance"));
 }
 

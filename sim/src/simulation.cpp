@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "coop/control/noise.hpp"
+#include "coop/io/interrupt.hpp"
 #include "coop/model/grasp.hpp"
 
 namespace coop::sim {
@@ -286,6 +287,11 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
         !state.pose.q.coeffs().allFinite()) {
       result.failure =
           "the plant diverged: non-finite state at t = " + std::to_string(t0 + (k + 1) * dt) + " s";
+      break;
+    }
+    if (const int signal = io::interruptSignal(); signal != 0) {
+      result.failure = "interrupted by " + io::signalName(signal) +
+                       " at t = " + std::to_string(t0 + (k + 1) * dt) + " s";
       break;
     }
     constraint_error = plant.constraintError();

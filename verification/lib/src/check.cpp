@@ -20,9 +20,6 @@
 #ifndef COOP_GIT_REVISION
 #define COOP_GIT_REVISION "unknown"
 #endif
-#ifndef COOP_SOURCE_DIR
-#define COOP_SOURCE_DIR "."
-#endif
 
 namespace coop::verification {
 
@@ -144,20 +141,6 @@ std::string machine() {
   return std::string(u.sysname) + " " + u.release + " " + u.machine + " (host " + u.nodename + ")";
 }
 
-/// `git rev-parse --short HEAD` in the source tree (read-only), or "" when unavailable.
-std::string gitRevisionAtRunTime() {
-  const std::string command =
-      std::string("git -C '") + COOP_SOURCE_DIR + "' rev-parse --short HEAD 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return "";
-  char buffer[128];
-  std::string out;
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-  const int status = pclose(pipe);
-  if (status != 0) return "";
-  return trim(out);
-}
-
 std::string utcNow() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -175,8 +158,7 @@ RunMetadata collectRunMetadata(const CheckContext& context, const std::string& c
   m.machine = machine();
   m.cpu_model = cpuModel();
   m.build_type = COOP_BUILD_TYPE;
-  m.git_revision = gitRevisionAtRunTime();
-  if (m.git_revision.empty()) m.git_revision = COOP_GIT_REVISION;
+  m.git_revision = COOP_GIT_REVISION;  // configure time: no program is run to find it
   if (m.git_revision.empty()) m.git_revision = "unknown";
   m.command = command;
   m.seed = context.seed;

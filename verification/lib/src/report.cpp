@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "coop/io/process.hpp"
 #include "coop/sim/output.hpp"
 
 namespace coop::verification {
@@ -22,7 +23,7 @@ namespace fs = std::filesystem;
 // ---------------------------------------------------------------------------------------
 // Files
 
-using sim::writeFileAtomically;  // one implementation, in coop::sim (output.hpp)
+using io::writeFileAtomically;  // one implementation (coop/io/safe_write.hpp)
 
 namespace {
 
@@ -209,7 +210,7 @@ std::string renderFigureSvg(const Figure& figure, const std::string& work_direct
       ++points;
     }
     if (points == 0) continue;
-    plot << (drawn++ ? ", " : "plot ") << gnuplotString(data.string()) << " using 1:2 ";
+    plot << (drawn++ ? ", " : "plot ") << gnuplotString(data.filename().string()) << " using 1:2 ";
     switch (figure.kind) {
       case Figure::Kind::Lines:
         plot << "with lines lw 1.5";
@@ -230,7 +231,7 @@ std::string renderFigureSvg(const Figure& figure, const std::string& work_direct
     std::ofstream gp(script);
     gp << "set terminal svg size 760,440 font 'sans,11' background rgb 'white'\n"
        << "set termoption noenhanced\n"
-       << "set output " << gnuplotString(svg.string()) << "\n"
+       << "set output " << gnuplotString(svg.filename().string()) << "\n"
        << "set title " << gnuplotString(figure.title) << "\n"
        << "set xlabel " << gnuplotString(figure.x_label) << "\n"
        << "set ylabel " << gnuplotString(figure.y_label) << "\n"
@@ -241,18 +242,14 @@ std::string renderFigureSvg(const Figure& figure, const std::string& work_direct
             "[0:*]\n";
     gp << plot.str() << "\n";
   }
-  const fs::path log = dir / (figure.id + ".log");
-  const std::string command =
-      "gnuplot " + gnuplotString(script.string()) + " > " + gnuplotString(log.string()) + " 2>&1";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::string message;
-    try {
-      message = readFile(log.string());
-    } catch (const std::exception&) {
-    }
-    throw std::runtime_error("gnuplot failed on figure " + figure.id + ": " + message);
-  }
+  // gnuplot runs in the work directory on file names only: no path reaches its parser or a
+  // shell.
+  io::ProcessOptions in_directory;
+  in_directory.working_directory = dir.string();
+  const io::ProcessResult run =
+      io::runProcess({"gnuplot", script.filename().string()}, in_directory);
+  if (run.exit_code != 0)
+    throw std::runtime_error("gnuplot failed on figure " + figure.id + ": " + run.out + run.err);
   return inlineSvg(readFile(svg.string()), figure.id);
 }
 

@@ -15,6 +15,7 @@
 
 #include <string>
 
+#include "coop/io/yaml_read.hpp"
 #include "coop/model/cooperative.hpp"
 
 namespace coop::io {
@@ -29,5 +30,8 @@ struct EvalState {
 /// Loads and validates a state file for `model` (its arm count sizes the wrench lists).
 /// Throws InputError naming file, key and reason.
 EvalState loadState(const std::string& path, const CooperativeModel& model);
+
+/// The same from a parsed document (parseYamlText, loadYamlFile): the file is root.file().
+EvalState readState(const YamlValue& root, const CooperativeModel& model);
 
 }  // namespace coop::io

@@ -41,4 +41,7 @@ const std::vector<std::string>& scenarioSectionsReadElsewhere();
 /// Loads and validates a scenario file. Throws InputError naming file, key and reason.
 Scenario loadScenario(const std::string& path);
 
+/// The same from a parsed document (parseYamlText, loadYamlFile): the file is root.file().
+Scenario readScenario(const YamlValue& root);
+
 }  // namespace coop::io

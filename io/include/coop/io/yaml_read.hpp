@@ -76,9 +76,20 @@ class YamlValue {
   std::string key_;
 };
 
-/// Reads and parses a YAML file; the document must not be empty. Refuses an unreadable file
-/// (key empty) and a syntax error (key `line L, column C`).
+/// The largest input file read (scenario, state): 16 MiB.
+constexpr std::size_t kMaxInputFileBytes = std::size_t(16) << 20;
+
+/// The bytes of an input file: refused (InputError, key empty) unless it is a regular file
+/// (a symlink to one is fine) of at most kMaxInputFileBytes.
+std::string readInputFile(const std::string& path);
+
+/// Reads (readInputFile) and parses a YAML file holding exactly one document, not empty.
+/// Refuses an unusable file (key empty), a syntax error (key `line L, column C`) and a second
+/// document after `---`.
 YamlValue loadYamlFile(const std::string& path);
+
+/// Parses `text` as the content of the file `path` (the same refusals, the same messages).
+YamlValue parseYamlText(const std::string& text, const std::string& path);
 
 /// Short description of what a node is, for messages: "a map", "a list", "nothing", "'text'".
 std::string describeYamlNode(const YAML::Node& node);
@@ -89,8 +100,12 @@ double readScalar(const YamlValue& value);
 double readPositiveScalar(const YamlValue& value);
 /// A finite number >= 0.
 double readNonNegativeScalar(const YamlValue& value);
+/// A finite number within [low, high].
+double readScalarWithin(const YamlValue& value, double low, double high);
 /// A whole number (seeds, counts).
 long long readInteger(const YamlValue& value);
+/// A whole number within [low, high].
+long long readIntegerWithin(const YamlValue& value, long long low, long long high);
 /// true / false (YAML 1.1 spellings such as yes/no, on/off included).
 bool readBool(const YamlValue& value);
 /// A scalar as text.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "coop/io/safe_write.hpp"
 #include "coop/sim/simulation.hpp"
 
 namespace coop::sim {
@@ -41,7 +42,7 @@ nlohmann::ordered_json summaryJson(const ClosedLoopScenario& scenario, const Run
                                    const std::vector<std::string>& files,
                                    const std::string& figure_error);
 
-/// Writes text to path through a temporary file and a rename.
-void writeFileAtomically(const std::string& path, const std::string& text);
+/// Writes text to path through an exclusive temporary file and a rename (coop/io/safe_write.hpp).
+using io::writeFileAtomically;
 
 }  // namespace coop::sim

@@ -1,0 +1,24 @@
+#include "cli_values.hpp"
+
+#include "coop/io/yaml_read.hpp"
+
+namespace coop::cli {
+
+namespace {
+
+io::YamlValue optionValue(const std::string& option, const std::string& text) {
+  return io::YamlValue(YAML::Node(text), option, "");
+}
+
+}  // namespace
+
+double optionNumber(const std::string& option, const std::string& text, double low, double high) {
+  return io::readScalarWithin(optionValue(option, text), low, high);
+}
+
+long long optionInteger(const std::string& option, const std::string& text, long long low,
+                        long long high) {
+  return io::readIntegerWithin(optionValue(option, text), low, high);
+}
+
+}  // namespace coop::cli
