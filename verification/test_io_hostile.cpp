@@ -307,3 +307,36 @@ TEST_CASE("hostile: input files are regular, bounded and hold one YAML document"
     CHECK(run.out.empty());
   }
 }
+
+TEST_CASE("hostile: no hang and no silent non-finite result", "[io][cli][hostile]") {
+  ScratchDirectory scratch;
+  auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = slurp(paperScenarioPath());
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return scratch.writeText(name, text.replace(at, from.size(), to));
+  };
+  SECTION("a very stiff impedance axis: warned before, stopped within seconds, exit 1") {
+    const std::string s = variant("stiff.yaml", "stiffness: [0, 16,", "stiffness: [0, 1.0e12,");
+    const std::string out = scratch.path() + "/out";
+    const auto start = std::chrono::steady_clock::now();
+    const CommandResult run = runCoop({"simulate", s, "--out", out, "--duration", "5"});
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
+    CHECK(run.exit_code == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains("discretely unstable"));
+    CHECK_THAT(run.err, Catch::Matchers::Contains("derivative evaluations in one control period"));
+    CHECK(countLines(run.err) == 2);  // the warning and the reason
+    CHECK(nlohmann::json::parse(slurp(fs::path(out) / "summary.json"))["complete"] == false);
+  }
+  SECTION("coop eval refuses a non-finite result") {
+    std::string state = slurp(paperMovingStatePath());
+    const std::string from = "velocity: [0.1, -0.05, 0.02]";
+    state.replace(state.find(from), from.size(), "velocity: [1e200, 1e200, 1e200]");
+    const CommandResult run =
+        runCoop({"eval", paperScenarioPath(), "--state", scratch.writeText("s.yaml", state)});
+    CHECK(run.exit_code == 1);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains("not finite: reduced."));
+  }
+}

@@ -35,7 +35,7 @@ using StateVector = ReducedPlant::StateVector;
 
 /// Stops a run that would hang: a step below this floor [s], or more derivative evaluations
 /// than this in one control period (the paper's scenario needs about 4).
-constexpr double kMinStep = 1e-12;
+constexpr double kMinStep = 1e-12;  // the message below states it
 constexpr long kMaxEvaluationsPerPeriod = 20000;
 
 /// Bogacki-Shampine 3(2) (Bogacki & Shampine 1989): c = [0, 1/2, 3/4, 1], a = [1/2; 0, 3/4;
