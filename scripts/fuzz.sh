@@ -15,7 +15,10 @@ CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWi
   -DCOOP_FUZZ=ON -DCOOP_BUILD_TESTS=OFF -DCOOP_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fuzz_scenario_state
 corpus="$build/corpus"
-mkdir -p "$corpus" "$build/artifacts"
+artifacts="$build/artifacts"
+rm -rf "$artifacts.previous"
+if [ -d "$artifacts" ]; then mv "$artifacts" "$artifacts.previous"; fi
+mkdir -p "$corpus" "$artifacts"
 seeds="$build/seeds"
 rm -rf "$seeds"
 mkdir -p "$seeds"
@@ -30,5 +33,16 @@ done
 # Leaks are findings too (ASan's leak check at exit of each crash/timeout report).
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-exec "$build/fuzz/fuzz_scenario_state" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
-  -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/artifacts/" "$@"
+status=0
+"$build/fuzz/fuzz_scenario_state" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
+  -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" ||
+  status=$?
+# libFuzzer exits 70 after a timeout (also with -fork=1 -ignore_timeouts=1): a timeout alone
+# (the known yaml-cpp hang, docs/security.md) is reported; a crash, leak or OOM fails.
+findings=$(find "$artifacts" -type f ! -name 'timeout-*' | wc -l)
+timeouts=$(find "$artifacts" -type f -name 'timeout-*' | wc -l)
+echo "coop fuzz: $findings finding(s), $timeouts timeout(s); artifacts in $artifacts" >&2
+if [ "$findings" -gt 0 ]; then exit 1; fi
+if [ "$status" -ne 0 ] && [ "$status" -ne 70 ]; then exit "$status"; fi
+if [ "$status" -eq 70 ] && [ "$timeouts" -eq 0 ]; then exit "$status"; fi
+exit 0

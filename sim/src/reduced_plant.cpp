@@ -237,9 +237,10 @@ void ReducedPlant::advanceTo(double t_end) {
           } else {
             dt = trial;
             if (++rejected_in_a_row > 200 || !(dt > kMinStep) || t + dt == t)
-              throw std::runtime_error("reduced plant: step size below the floor of " +
-                                       std::to_string(kMinStep) + " s at t = " + std::to_string(t) +
-                                       " s");
+              throw std::runtime_error(
+                  "reduced plant: step size below the floor of 1e-12 s (or 200 rejected steps in "
+                  "a row) at t = " +
+                  std::to_string(t) + " s");
           }
         }
       },
