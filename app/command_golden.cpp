@@ -20,11 +20,11 @@
 
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/io/sha256.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/verification/check.hpp"
 #include "coop/verification/golden.hpp"
 #include "coop/verification/report.hpp"
-#include "coop/verification/sha256.hpp"
 
 namespace coop::cli {
 
@@ -132,7 +132,7 @@ void runUpdate(const std::string& directory, const std::vector<std::string>& nam
     for (const std::string& name : names) selected = selected || name == c.name;
     if (!selected) continue;
     if (c.kind == "scenario")
-      c.scenario_sha256 = v::sha256OfFile(
+      c.scenario_sha256 = coop::io::sha256OfFile(
           (std::filesystem::path(directory) / c.scenario).lexically_normal().string());
     const std::string record_command = c.command;
     stamp(c, record_command.empty() ? "coop golden update" : record_command);

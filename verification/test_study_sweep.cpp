@@ -35,7 +35,7 @@ sim::ClosedLoopScenario scenarioOf(const RunSpec& run) {
 }
 
 std::string fileText(const fs::path& path) {
-  return io::readFileBytes(path.string());
+  return io::readInputFile(path.string());
 }
 
 TEST_CASE("SHA-256 of the FIPS 180-4 examples", "[study][sha256]") {

@@ -7,10 +7,10 @@
 #include <iostream>
 #include <memory>
 
+#include "coop/io/sha256.hpp"
 #include "coop/verification/check.hpp"
 #include "coop/verification/checks.hpp"
 #include "coop/verification/data_directory.hpp"
-#include "coop/verification/sha256.hpp"
 #include "coop/verification/user_system.hpp"
 
 using namespace coop;
@@ -44,16 +44,16 @@ UserSystem withWrongMass(UserSystem system) {
 }  // namespace
 
 TEST_CASE("verify: SHA-256 of the FIPS 180-4 test vectors", "[verify][sha256]") {
-  CHECK(sha256Hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
-  CHECK(sha256Hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  CHECK(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
+  CHECK(io::sha256Hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  CHECK(io::sha256Hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(io::sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq") ==
         "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-  CHECK(sha256Hex(std::string(1000000, 'a')) ==
+  CHECK(io::sha256Hex(std::string(1000000, 'a')) ==
         "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
   // 55 and 56 bytes: the padding needs one more block.
-  CHECK(sha256Hex(std::string(55, 'a')) ==
+  CHECK(io::sha256Hex(std::string(55, 'a')) ==
         "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
-  CHECK(sha256Hex(std::string(56, 'a')) ==
+  CHECK(io::sha256Hex(std::string(56, 'a')) ==
         "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a");
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "coop/io/input_error.hpp"
+#include "coop/io/yaml_read.hpp"
 
 namespace coop::io {
 
@@ -85,17 +86,8 @@ std::string sha256Hex(const std::string& bytes) {
   return hex;
 }
 
-std::string readFileBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", std::string("cannot read: ") + std::strerror(errno));
-  return text.str();
-}
-
 std::string sha256OfFile(const std::string& path) {
-  return sha256Hex(readFileBytes(path));
+  return sha256Hex(readInputFile(path));
 }
 
 }  // namespace coop::io

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "coop/control/noise.hpp"
+#include "coop/io/interrupt.hpp"
 #include "coop/model/grasp.hpp"
 
 namespace coop::sim {
@@ -387,6 +388,11 @@ bool ClosedLoop::step() {
     if (!state_.pose.p.allFinite() || !state_.twist.allFinite() ||
         !state_.pose.q.coeffs().allFinite()) {
       failure_ = "the plant diverged: non-finite state at t = " + std::to_string(t) + " s";
+      stopped_ = true;
+      return false;
+    }
+    if (const int signal = io::interruptSignal(); signal != 0) {
+      failure_ = "interrupted by " + io::signalName(signal) + " at t = " + std::to_string(t) + " s";
       stopped_ = true;
       return false;
     }

@@ -338,7 +338,7 @@ CollectSummary collectSweep(const std::string& directory) {
       ++out.missing;
     } else {
       try {
-        row.summary = ordered_json::parse(io::readFileBytes(file));
+        row.summary = ordered_json::parse(io::readInputFile(file));
       } catch (const nlohmann::json::exception& e) {
         throw io::InputError(file, "", std::string("not a summary: ") + e.what());
       }

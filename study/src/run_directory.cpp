@@ -67,7 +67,7 @@ Plan readPlan(const std::string& directory) {
   if (!fs::exists(path, ec))
     throw InputError(path, "",
                      "missing: not a planned run directory (coop sweep plan SWEEP --out DIR)");
-  std::istringstream in(io::readFileBytes(path));
+  std::istringstream in(io::readInputFile(path));
   Plan plan;
   plan.directory = directory;
   std::string line;

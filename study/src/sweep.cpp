@@ -370,9 +370,9 @@ Sweep loadSweep(const std::string& path, const std::string& base_override, bool 
     throw InputError(path, "", "cannot read: is a directory, not a file");
   Sweep sweep;  // (its base is a null node: assigning to it rebinds, rewrites nothing)
   sweep.path = path;
-  sweep.text = io::readFileBytes(path);
+  sweep.text = io::readInputFile(path);
   sweep.sha256 = io::sha256Hex(sweep.text);
-  const YamlValue root = io::parseYamlDocument(sweep.text, path);
+  const YamlValue root = io::parseYamlText(sweep.text, path);
   root.refuseUnknownKeys({"base", "plant", "duration", "seed", "samples", "trajectory", "set",
                           "axes", "metrics", "success"});
 
@@ -386,8 +386,8 @@ Sweep loadSweep(const std::string& path, const std::string& base_override, bool 
     sweep.base_path = base_override;
   }
   try {
-    sweep.base_text = io::readFileBytes(sweep.base_path);
-    sweep.base = io::parseYamlDocument(sweep.base_text, sweep.base_path);
+    sweep.base_text = io::readInputFile(sweep.base_path);
+    sweep.base = io::parseYamlText(sweep.base_text, sweep.base_path);
   } catch (const InputError& e) {
     base.fail("the base scenario cannot be used: " + std::string(e.what()));
   }

@@ -14,6 +14,7 @@
 
 #include "check_util.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/io/sha256.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/sim/plant.hpp"
 #include "coop/sim/scenario_sections.hpp"
@@ -21,7 +22,6 @@
 #include "coop/verification/checks.hpp"
 #include "coop/verification/data_directory.hpp"
 #include "coop/verification/report.hpp"
-#include "coop/verification/sha256.hpp"
 #include "random_system.hpp"
 #include "reference_systems.hpp"
 
@@ -565,7 +565,7 @@ GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string&
     throw io::InputError("--name", "", "'" + c.name + "' cannot name a CSV file");
   c.kind = "scenario";
   c.scenario = fs::relative(fs::absolute(scenario_path), fs::absolute(directory)).generic_string();
-  c.scenario_sha256 = sha256OfFile(scenario_path);
+  c.scenario_sha256 = io::sha256OfFile(scenario_path);
   c.plant = options.plant;
   c.duration = options.duration > 0.0 ? std::min(options.duration, scenario.simulation.duration)
                                       : scenario.simulation.duration;
@@ -746,7 +746,7 @@ GoldenCaseOutcome checkGoldenCase(const GoldenSet& set, std::size_t index,
     const std::string path = (fs::path(directory) / c.scenario).lexically_normal().string();
     if (!fs::is_regular_file(path))
       throw io::InputError(path, "", "is not a file (the scenario of golden case " + c.name + ")");
-    outcome.current_sha256 = sha256OfFile(path);
+    outcome.current_sha256 = io::sha256OfFile(path);
     if (outcome.current_sha256 != c.scenario_sha256) {
       outcome.status = GoldenCaseOutcome::Status::ScenarioChanged;
       return outcome;

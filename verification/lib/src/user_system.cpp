@@ -6,8 +6,8 @@
 
 #include "check_util.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/io/sha256.hpp"
 #include "coop/sim/scenario_sections.hpp"
-#include "coop/verification/sha256.hpp"
 #include "reference_systems.hpp"
 #include "systems.hpp"
 
@@ -18,7 +18,7 @@ UserSystem loadUserSystem(const std::string& path) {
   UserSystem s;
   s.path = path;
   s.label = std::filesystem::path(path).filename().string();
-  s.sha256 = sha256OfFile(path);
+  s.sha256 = io::sha256OfFile(path);
   s.scenario = sim::loadClosedLoopScenario(path);
   s.model_under_test = s.scenario.model;
   const control::RasterTaskParameters& task = s.scenario.task;
