@@ -263,19 +263,22 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
   const std::string original = readWholeFile(fixturePath("verify/two_arms.yaml"));
   std::ofstream(scenario) << original;
   const std::string golden = dir.path() + "/golden";
-  const std::string record = "golden record " + shellQuoted(scenario) + " --dir " +
-                             shellQuoted(golden) + " --plant reduced --duration 3 --rate 20";
+  const std::vector<std::string> record = {"golden", "record",  scenario,  "--dir",
+                                           golden,   "--plant", "reduced", "--duration",
+                                           "3",      "--rate",  "20"};
   const CommandResult recorded = runCoop(record);
   INFO(recorded.out << recorded.err);
   REQUIRE(recorded.exit_code == 0);
   CHECK(recorded.out.find("added two_arms") != std::string::npos);
   // A second case from the same file under another name, with its own tolerances.
-  REQUIRE(runCoop(record + " --name second --tolerance position=2e-9").exit_code == 0);
+  std::vector<std::string> second = record;
+  second.insert(second.end(), {"--name", "second", "--tolerance", "position=2e-9"});
+  REQUIRE(runCoop(second).exit_code == 0);
   const std::string manifest = readWholeFile(golden + "/manifest.json");
   CHECK(manifest.find("\"scenario\": \"../two_arms.yaml\"") != std::string::npos);
   CHECK(manifest.find("\"position\": 2e-09") != std::string::npos);
 
-  const CommandResult checked = runCoop("golden check " + shellQuoted(golden) + " --json");
+  const CommandResult checked = runCoop({"golden", "check", golden, "--json"});
   INFO(checked.out << checked.err);
   CHECK(checked.exit_code == 0);
   CHECK(checked.out.find("\"verdict\": \"pass\"") != std::string::npos);
@@ -286,19 +289,19 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
   std::filesystem::create_directories(moved);
   std::filesystem::copy(golden, moved + "/golden");
   std::filesystem::copy(scenario, moved + "/two_arms.yaml");
-  CHECK(runCoop("golden check " + shellQuoted(moved + "/golden")).exit_code == 0);
+  CHECK(runCoop({"golden", "check", moved + "/golden"}).exit_code == 0);
 
   // The same system with a 0.1 % heavier object, recorded as its own case; its CSV put in
   // place of two_arms.csv: check fails (exit 1), naming the columns and the first time above
   // tolerance, and only that case.
   const std::string heavy = dir.path() + "/heavy.yaml";
   std::ofstream(heavy) << heavierObject(original);
-  REQUIRE(runCoop("golden record " + shellQuoted(heavy) + " --dir " + shellQuoted(golden) +
-                  " --plant reduced --duration 3 --rate 20")
+  REQUIRE(runCoop({"golden", "record", heavy, "--dir", golden, "--plant", "reduced", "--duration",
+                   "3", "--rate", "20"})
               .exit_code == 0);
   std::filesystem::copy_file(golden + "/heavy.csv", golden + "/two_arms.csv",
                              std::filesystem::copy_options::overwrite_existing);
-  const CommandResult regression = runCoop("golden check " + shellQuoted(golden));
+  const CommandResult regression = runCoop({"golden", "check", golden});
   INFO(regression.out << regression.err);
   CHECK(regression.exit_code == 1);
   // Every line above tolerance names the case's file and a column; no other case's line is.
@@ -315,21 +318,19 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
         std::string::npos);
 
   // update re-records that case in place and keeps the others.
-  const CommandResult updated =
-      runCoop("golden update " + shellQuoted(golden) + " --case two_arms");
+  const CommandResult updated = runCoop({"golden", "update", golden, "--case", "two_arms"});
   INFO(updated.out << updated.err);
   CHECK(updated.exit_code == 0);
   CHECK(updated.out.find("updated 1 of 3 case(s)") != std::string::npos);
   const std::string after = readWholeFile(golden + "/manifest.json");
   for (const char* name : {"two_arms", "second", "heavy"})
     CHECK(after.find(std::string("\"name\": \"") + name + "\"") != std::string::npos);
-  CHECK(runCoop("golden check " + shellQuoted(golden)).exit_code == 0);
+  CHECK(runCoop({"golden", "check", golden}).exit_code == 0);
 
   // An edited scenario file: its cases are reported as changed, not compared (exit 1).
   std::ofstream(scenario) << heavierObject(original);
   const std::string junit = dir.path() + "/golden.xml";
-  const CommandResult changed =
-      runCoop("golden check " + shellQuoted(golden) + " --junit " + shellQuoted(junit));
+  const CommandResult changed = runCoop({"golden", "check", golden, "--junit", junit});
   INFO(changed.out << changed.err);
   CHECK(changed.exit_code == 1);
   CHECK(changed.out.find("two_arms: CHANGED scenario") != std::string::npos);
@@ -347,8 +348,8 @@ TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit
   const std::string golden = dir.path() + "/golden";
   const std::string scenario = dir.path() + "/two_arms.yaml";
   std::filesystem::copy(fixturePath("verify/two_arms.yaml"), scenario);
-  REQUIRE(runCoop("golden record " + shellQuoted(scenario) + " --dir " + shellQuoted(golden) +
-                  " --plant reduced --duration 1")
+  REQUIRE(runCoop({"golden", "record", scenario, "--dir", golden, "--plant", "reduced",
+                   "--duration", "1"})
               .exit_code == 0);
   const std::string manifest = readWholeFile(golden + "/manifest.json");
   const std::string csv = readWholeFile(golden + "/two_arms.csv");
@@ -360,27 +361,25 @@ TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit
     CHECK(run.err.find(file) != std::string::npos);
     CHECK(run.err.find(reason) != std::string::npos);
   };
-  refused(runCoop("golden record " + shellQuoted(dir.path()) + " --dir " + shellQuoted(golden)),
-          dir.path(), "is not a file");
-  refused(runCoop("verify --quick " + shellQuoted(dir.path() + "/none.yaml")),
-          dir.path() + "/none.yaml", "is not a file");
-  refused(runCoop("golden check " + shellQuoted(dir.path())), dir.path() + "/manifest.json",
+  refused(runCoop({"golden", "record", dir.path(), "--dir", golden}), dir.path(), "is not a file");
+  refused(runCoop({"verify", "--quick", dir.path() + "/none.yaml"}), dir.path() + "/none.yaml",
+          "is not a file");
+  refused(runCoop({"golden", "check", dir.path()}), dir.path() + "/manifest.json",
           "not a golden directory");
-  refused(runCoop("golden update " + shellQuoted(golden) + " --case nothing"), "manifest.json",
+  refused(runCoop({"golden", "update", golden, "--case", "nothing"}), "manifest.json",
           "nothing: no such case");
-  refused(runCoop("golden record " + shellQuoted(scenario) + " --dir " + shellQuoted(golden) +
-                  " --tolerance speed=1"),
+  refused(runCoop({"golden", "record", scenario, "--dir", golden, "--tolerance", "speed=1"}),
           "--tolerance", "GROUP=VALUE");
   std::filesystem::remove(golden + "/two_arms.csv");
-  refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv", "missing");
+  refused(runCoop({"golden", "check", golden}), golden + "/two_arms.csv", "missing");
   {
     std::string wrong_header = csv;
     wrong_header.replace(wrong_header.find("t,tool_x"), 8, "t,tool_q");
     std::ofstream(golden + "/two_arms.csv") << wrong_header;
-    refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv",
+    refused(runCoop({"golden", "check", golden}), golden + "/two_arms.csv",
             "column tool_q where the manifest has tool_x");
     std::ofstream(golden + "/two_arms.csv") << csv.substr(0, csv.size() - 20);
-    refused(runCoop("golden check " + shellQuoted(golden)), golden + "/two_arms.csv", "truncated");
+    refused(runCoop({"golden", "check", golden}), golden + "/two_arms.csv", "truncated");
   }
   // A refused update or record leaves every file as it was.
   std::ofstream(golden + "/two_arms.csv") << csv;
@@ -389,7 +388,7 @@ TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit
 }
 
 TEST_CASE("CLI: coop --version prints the version and the configure-time revision", "[io][cli]") {
-  const CommandResult run = runCoop("--version");
+  const CommandResult run = runCoop({"--version"});
   CHECK(run.exit_code == 0);
   CHECK(run.err.empty());
   CHECK(countLines(run.out) == 1);
@@ -402,7 +401,7 @@ TEST_CASE("CLI: an unknown subcommand is named with the nearest one, exit 2",
   const std::pair<const char*, const char*> cases[] = {
       {"evl", "eval"}, {"simualte", "simulate"}, {"golde", "golden"}, {"verfy", "verify"}};
   for (const auto& [given, nearest] : cases) {
-    const CommandResult run = runCoop(std::string(given) + " " + shellQuoted(paperScenarioPath()));
+    const CommandResult run = runCoop({given, paperScenarioPath()});
     INFO(given);
     CHECK(run.exit_code == 2);
     CHECK(run.out.empty());

@@ -805,12 +805,12 @@ CheckResult checkGoldenRegressionIn(const std::string& directory, bool quick) {
   const GoldenSet set = readGoldenSet(directory);
   r.addRow("tolerance", goldenToleranceRationale());
   detail::Worst worst;
+  std::string changed;  // cases whose scenario file changed since recording
   for (std::size_t i = 0; i < set.cases.size(); ++i) {
     const GoldenCaseOutcome outcome = checkGoldenCase(set, i, directory, quick);
     r.samples += outcome.rows;
     if (outcome.status == GoldenCaseOutcome::Status::ScenarioChanged) {
-      worst.update(std::numeric_limits<double>::infinity(),
-                   set.cases[i].name + ": scenario changed");
+      changed += (changed.empty() ? "" : ", ") + set.cases[i].name;
       r.addRow(set.cases[i].name, "scenario file changed since recording: not compared");
       continue;
     }
@@ -825,6 +825,12 @@ CheckResult checkGoldenRegressionIn(const std::string& directory, bool quick) {
   r.worst_error = worst.value;
   r.worst_at = worst.where;
   r.judge();
+  if (!changed.empty()) {  // a changed input is reported as such, never as a number
+    r.changed_input = true;
+    r.passed = false;
+    r.notes.push_back("scenario file changed since recording, not compared: " + changed +
+                      " (coop golden update DIR --case NAME re-records a case)");
+  }
   return r;
 }
 

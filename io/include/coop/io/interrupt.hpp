@@ -35,7 +35,10 @@ std::string signalName(int signal);
 /// Thrown where a stop was requested; the CLI exits with 128 + signal().
 class Interrupted : public std::runtime_error {
  public:
+  /// @param signal the signal that asked for the stop (SIGINT, SIGTERM)
+  /// @param what   the one-line message the CLI prints
   explicit Interrupted(int signal, const std::string& what);
+  /// The signal that asked for the stop.
   int signal() const { return signal_; }
 
  private:

@@ -9,6 +9,8 @@
 
 namespace coop::io {
 
+/// How runProcess starts the child: its stdin, working directory, environment, and what
+/// happens on SIGINT/SIGTERM.
 struct ProcessOptions {
   std::string input;              ///< written to the child's stdin (then closed)
   std::string working_directory;  ///< the child's working directory (empty: the caller's)
@@ -21,6 +23,7 @@ struct ProcessOptions {
   std::function<void(int pid)> on_start;
 };
 
+/// What the child did: how it ended and everything it wrote.
 struct ProcessResult {
   int exit_code = -1;   ///< the child's exit status, -1 when a signal ended it
   int term_signal = 0;  ///< the signal that ended it, 0 when it exited

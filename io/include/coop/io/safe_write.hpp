@@ -32,6 +32,7 @@ class OutputSet {
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
 
+  /// The output directory the set replaces files in.
   const std::string& directory() const { return directory_; }
   /// Where the files are written before the commit.
   const std::string& staging() const { return staging_; }

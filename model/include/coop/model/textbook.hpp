@@ -111,8 +111,13 @@ MatX graspMatrix(const CooperativeModel& model, const ObjectState& state);
 
 /// Every term of Eq. 13 at one state and input.
 struct Equation13Terms {
-  Mat6 H, C, D, K;          ///< Eq. 14, 15 (form that holds), 16, 17
-  Vec6 h_xd, h_r, h_od;     ///< Eq. 18, 19, 20
+  Mat6 H;                   ///< Eq. 14 (6 x 6, world components)
+  Mat6 C;                   ///< Eq. 15 in the form that holds (Christoffel-consistent)
+  Mat6 D;                   ///< Eq. 16
+  Mat6 K;                   ///< Eq. 17
+  Vec6 h_xd;                ///< Eq. 18
+  Vec6 h_r;                 ///< Eq. 19 (positional only)
+  Vec6 h_od;                ///< Eq. 20
   Vec6 h_x_tilde;           ///< Eq. 21
   Vec6 h_g;                 ///< gravity wrench
   Vec6 tool_wrench_on_com;  ///< J_e^T h_e
@@ -134,8 +139,8 @@ Vec6 impedanceForce(const CooperativeModel& model, const ObjectState& state,
 /// Forward dynamics: xdd_o (Eq. 13) and the grasp wrenches h_i of Eq. 38 (EE i on the object,
 /// world, about grasp point i), h_i = F_i - M_i xdd_i - [0; w x J_i^W w] with xdd_i of Eq. 10.
 struct Dynamics {
-  Vec6 acceleration = Vec6::Zero();
-  std::vector<Vec6> grasp_wrenches;
+  Vec6 acceleration = Vec6::Zero();    ///< xdd_o = [a_COM; alpha] (Eq. 13), world
+  std::vector<Vec6> grasp_wrenches;    ///< h_i (Eq. 38), N of them, about grasp point i
   std::vector<Vec6> impedance_forces;  ///< F_i (Eq. 7)
 };
 Dynamics forwardDynamics(const CooperativeModel& model, const ObjectState& state,

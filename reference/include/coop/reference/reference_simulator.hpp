@@ -25,7 +25,7 @@ const char* integratorName(ReferenceIntegrator integrator);
 
 /// Integrator settings, set from outside.
 struct ReferenceIntegratorOptions {
-  ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;
+  ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;  ///< Simbody integrator
   double accuracy = 1e-9;               ///< Simbody setAccuracy: relative local error per step
   double constraint_tolerance = 1e-10;  ///< Simbody setConstraintTolerance (projection target)
   double maximum_step = 0.0;            ///< largest internal step [s]; 0 leaves it unlimited
