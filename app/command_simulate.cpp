@@ -1,6 +1,6 @@
 // `coop simulate SCENARIO [--plant reduced|reference] [--out DIR] [--seed N] [--noise on|off]
 //  [--duration T] [--strict]`: the closed loop of Fig. 4 on one plant, writing trajectory.csv,
-// summary.json and the paper's Fig. 7-14 as SVG to DIR (issue 4).
+// summary.json and the paper's Fig. 7-14 as SVG to DIR.
 #include <unistd.h>
 
 #include <cstdio>
@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/io/interrupt.hpp"
+#include "coop/io/progress.hpp"
 #include "coop/io/safe_write.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/sim/run_limits.hpp"
@@ -32,6 +33,7 @@ struct SimulateOptions {
   std::string noise;     // empty: the scenario's noise.enabled
   std::string duration;  // empty: the scenario's simulation.duration
   bool strict = false;   // exit 1 when an acceptance check fails
+  bool quiet = false;    // no progress on stderr
 };
 
 void runSimulateCommand(const SimulateOptions& o) {
@@ -68,17 +70,14 @@ void runSimulateCommand(const SimulateOptions& o) {
     throw io::InputError("--out", "", e.what());
   }
 
-  const bool terminal = isatty(STDERR_FILENO) == 1;
-  if (terminal)
-    run.progress = [](double t, double duration) {
-      std::fprintf(stderr, "\rcoop simulate: t = %7.2f / %.2f s (%3.0f %%)", t, duration,
-                   100.0 * t / duration);
-      std::fflush(stderr);
-    };
+  // Progress on stderr (coop/io/progress.hpp): the simulated time, the percentage and an ETA.
+  io::ProgressReporter progress(std::string("coop simulate ") + sim::plantName(kind), run.duration,
+                                "s simulated", io::progressMode(o.quiet));
+  run.progress = [&progress](double t, double) { progress.update(t); };
   auto plant = sim::makePlant(kind, scenario.model, scenario.simulation.reduced,
                               scenario.simulation.reference);
   const sim::RunResult result = sim::runClosedLoop(scenario, *plant, run);
-  if (terminal) std::fprintf(stderr, "\r%60s\r", "");
+  progress.finish();
 
   const sim::RunDescription description{o.scenario_path};
   sim::writeTrajectoryCsv(output->stagedPath(csv), scenario, result, description);
@@ -147,6 +146,7 @@ void registerSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--duration", options->duration,
                   "simulated time [s] (default: the scenario's simulation.duration)");
+  cmd->add_flag("--quiet", options->quiet, "no progress line on stderr");
   cmd->add_flag("--strict", options->strict,
                 "exit 1 when an acceptance check fails (judged with noise on as well)");
   cmd->callback([options] { runSimulateCommand(*options); });

@@ -17,6 +17,7 @@
 
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/io/progress.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/verification/check.hpp"
 #include "coop/verification/report.hpp"
@@ -35,6 +36,8 @@ struct VerifyOptions {
   std::vector<std::string> scenarios;
   bool json = false;
   std::string junit;
+  int jobs = 0;  // 0: one per core
+  bool quiet = false;
 };
 
 void runVerifyCommand(const VerifyOptions& options, const std::string& command_line) {
@@ -53,11 +56,14 @@ void runVerifyCommand(const VerifyOptions& options, const std::string& command_l
   v::VerificationRun run;
   run.metadata = v::collectRunMetadata(context, command_line);
   const auto start = std::chrono::steady_clock::now();
-  if (systems.empty()) run.results = v::runChecks(registry, context);
+  v::CheckRunOptions run_options;
+  run_options.jobs = options.jobs > 0 ? options.jobs : v::defaultCheckJobs();
+  run_options.progress = io::progressMode(options.quiet);
+  if (systems.empty()) run.results = v::runChecks(registry, context, run_options);
   for (const auto& system : systems) {
     context.system = system;
     v::SystemSummary summary{system->path, system->sha256, system->scenario.model.numArms(), ""};
-    for (v::CheckResult& r : v::runChecks(registry, context)) {
+    for (v::CheckResult& r : v::runChecks(registry, context, run_options)) {
       r.system = system->label;
       if (!r.not_applicable)
         summary.checks_run += (summary.checks_run.empty() ? "" : ", ") + r.name;
@@ -128,6 +134,12 @@ void registerVerifyCommand(CLI::App& app) {
   verify->add_option("--out", options->out_directory, "report directory (default verify-out)");
   verify->add_flag("--quick", options->quick, "reduced sample sizes (under a minute)");
   verify->add_option("--seed", options->seed, "base seed of the random states");
+  verify
+      ->add_option("--jobs", options->jobs,
+                   "checks run at the same time, 1 to 64 (default: one per core); the results "
+                   "and the report do not depend on it")
+      ->check(CLI::Range(1, 64));
+  verify->add_flag("--quiet", options->quiet, "no progress line on stderr");
   verify->add_option("--only", options->only, "run only the checks whose names contain these");
   verify->add_option("--results", options->results_directory,
                      "directory of printed-equation JSON records of other suites (default "

@@ -1,4 +1,4 @@
-// The JSON document of `coop eval` (issue 2):
+// The JSON document of `coop eval`:
 //   {"arms": N,
 //    "reduced": {"H", "C", "C_paper", "D", "K": 6 x 6 lists of rows,
 //                "h_xd", "h_r", "h_od", "h_g": 6, "acceleration": 6 ([a_COM; alpha], world),

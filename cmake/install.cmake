@@ -10,7 +10,7 @@ set(COOP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/coop)
 set(COOP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/coop)
 
 # component -> its target; the public headers are <layer>/include (private ones stay in src/).
-set(coop_components model control io reference sim verification)
+set(coop_components model control io reference sim study verification)
 set(coop_component_dir_verification verification/lib)
 foreach(component IN LISTS coop_components)
   if(NOT TARGET coop_${component})

@@ -1,4 +1,4 @@
-# coop_reference: the Simbody closed-chain reference of the plant (DESIGN §3), ground truth for
+# coop_reference: the Simbody closed-chain reference of the plant (design §3), ground truth for
 # the reduced model. Depends on coop_model and Simbody; its public headers include no Simbody.
 find_package(Simbody REQUIRED)
 

@@ -20,7 +20,7 @@ arms:                            # Eq. 33 and the Section 5 impedance parameters
     grasp: {position: [-2, -1, 1], rpy_deg: [-30, 30, -20]}
     impedance: {mass: 1.2, inertia: 1.3, damping: 12, stiffness: 2.3, rot_damping: 10, rot_stiffness: 5}
 
-# ---- Closed loop (issue 4; DESIGN §5-7). Axis lists are [x, y, z, rx, ry, rz] of {C}. ----
+# ---- Closed loop (design §5-7). Axis lists are [x, y, z, rx, ry, rz] of {C}. ----
 controller:
   rate: 1000                         # control rate [Hz], zero-order hold between steps
   load_distribution: moore_penrose   # Eq. 23: moore_penrose | weighted (+ distribution_weights)
@@ -53,14 +53,14 @@ simulation:
   # dopri5 run over the 200 s, dopri5 at 1e-10: 6e-11 m with 7 evaluations)
   reduced: {absolute_tolerance: 1.0e-10, relative_tolerance: 1.0e-10, stepper: shu_osher32}
   reference: {accuracy: 1.0e-10, constraint_tolerance: 1.0e-12}         # Simbody
-  acceptance:                        # DESIGN §7 claims (noise off)
+  acceptance:                        # design §7 claims (noise off)
     settling_band: 0.02              # fraction of the depth step
     settling_time: 1.5               # [s]
     overshoot: 0.005                 # fraction of the depth step
     force_window: 1.0                # [s] after each switch
     force_tolerance: 0.02            # fraction of |F|
     path_tolerance: 0.01             # [m]
-noise:                               # band-limited white noise (Simulink), DESIGN §6
+noise:                               # band-limited white noise (Simulink), design §6
   enabled: true
   seed: 1
   sample_time: 0.1                   # Ts [s]

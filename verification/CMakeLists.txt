@@ -81,7 +81,7 @@ if(TARGET reference_tests AND TARGET coop_verification)
   target_link_libraries(reference_tests PRIVATE coop_verification)
 endif()
 if(TARGET coop_verification)  # the `coop` target (app/) is defined after this folder
-  # `coop verify --quick` is part of CTest (issue 5: <= 1 minute on the project machine).
+  # `coop verify --quick` is part of CTest.
   # The printed-equation records the reference suites write (to their working directory, this
   # build directory, unless COOP_RESULTS_DIR is set) fill the report's table when present.
   add_test(NAME verify_quick COMMAND coop verify --quick --out ${CMAKE_BINARY_DIR}/verify-quick

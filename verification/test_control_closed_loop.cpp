@@ -1,5 +1,5 @@
 // The closed loop on the paper's scenario (fixtures/paper_peeling.yaml): the acceptance
-// claims of DESIGN §7 on the first 30 s of the reduced plant (noise off), the reduced and the
+// claims of design §7 on the first 30 s of the reduced plant (noise off), the reduced and the
 // reference plants against each other over a few seconds, determinism with noise, and the
 // plunge against the closed-form critically damped response.
 #include <catch2/catch.hpp>
@@ -49,7 +49,7 @@ Recorded run(PlantKind kind, double duration, bool noise, std::uint64_t seed = 1
 
 }  // namespace
 
-TEST_CASE("Closed loop, reduced plant, 30 s, noise off: DESIGN §7 claims", "[control][sim]") {
+TEST_CASE("Closed loop, reduced plant, 30 s, noise off: design §7 claims", "[control][sim]") {
   const Recorded r = run(PlantKind::Reduced, 30.0, false);
   REQUIRE(r.result.complete);
   const RunMetrics& m = r.result.metrics;
@@ -282,7 +282,7 @@ std::pair<double, double> targetDeviation(double rate, double T) {
 
 TEST_CASE("Closed loop: with a perfect model and no noise the object follows the target",
           "[control][sim]") {
-  // DESIGN §5: the plant realizes xdd_o^t, so the object stays on the target state the
+  // design §5: the plant realizes xdd_o^t, so the object stays on the target state the
   // controller integrates. Exact while there is no contact force (the plunge); once the tool
   // cuts, the sensed h_e is held for a period while the true one changes with the tool's
   // speed, and the deviation this leaves is first order in the control period.

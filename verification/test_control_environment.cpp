@@ -1,4 +1,4 @@
-// The peeling environment (Eq. 36 as DESIGN §6 reads it), the band-limited white noise and the
+// The peeling environment (Eq. 36 as design §6 reads it), the band-limited white noise and the
 // raster supervisor.
 #include <catch2/catch.hpp>
 #include <cmath>

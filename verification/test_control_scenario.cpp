@@ -1,5 +1,5 @@
 // Reading the closed-loop sections of a scenario (controller, environment, task, simulation,
-// noise): the paper's values, and refusals that name the file and the key (DESIGN §9).
+// noise): the paper's values, and refusals that name the file and the key (design §9).
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -62,7 +62,7 @@ TEST_CASE("Closed-loop sections of the paper's scenario", "[control][scenario]")
   CHECK(s.simulation.reduced.relative_tolerance == 1e-10);
   CHECK(s.simulation.reference.integrator == ReferenceIntegrator::RungeKutta3);
   CHECK_FALSE(s.simulation.reference.project_every_step);
-  // The tool starts on the surface at (0, 2, 0) (DESIGN §7).
+  // The tool starts on the surface at (0, 2, 0) (design §7).
   const Pose tool = composePose(s.simulation.initial_state.pose, s.model.object.tool);
   CHECK((tool.p - Vec3(0, 2, 0)).norm() < 1e-12);
 }

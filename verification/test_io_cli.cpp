@@ -1,4 +1,4 @@
-// `coop eval` through the binary (issue 2): the JSON it prints equals the library's evaluation
+// `coop eval` through the binary: the JSON it prints equals the library's evaluation
 // of the same files, the paper's start is an equilibrium, and bad input exits 2 with one line on
 // stderr and nothing on stdout.
 #include <algorithm>
@@ -99,7 +99,7 @@ TEST_CASE("coop eval prints the library's reduced model for the paper's moving s
   const Vec6& xd = state.object.twist;
   CHECK((data.C - data.C_as_printed).cwiseAbs().maxCoeff() > 1e-3);
   CHECK((data.C * xd - data.C_as_printed * xd).norm() < 1e-12 * (1.0 + (data.C * xd).norm()));
-  CHECK(reduced.size() == 12);  // exactly the members issue 2 lists
+  CHECK(reduced.size() == 12);  // exactly the members of the eval document
 }
 
 TEST_CASE("coop eval prints the Simbody reference beside the reduced model, and they agree",

@@ -1,6 +1,6 @@
-// Scenario files (issue 2): the paper's scenario loads with the paper's numbers, the matrix and
+// Scenario files: the paper's scenario loads with the paper's numbers, the matrix and
 // pose forms are read as documented, and every class of bad input is refused with the file, the
-// key and the reason (DESIGN §9).
+// key and the reason (design §9).
 #include <cmath>
 #include <limits>
 
@@ -14,7 +14,7 @@ using namespace coop::io::test;
 namespace {
 
 /// Rotation Rz(yaw) Ry(pitch) Rx(roll) from explicit cosines and sines (angles in degrees):
-/// the fixed-axis X-Y-Z roll-pitch-yaw of DESIGN §2, independent of quatFromRpy.
+/// the fixed-axis X-Y-Z roll-pitch-yaw of design §2, independent of quatFromRpy.
 Mat3 rotationFromRpyDegrees(double roll, double pitch, double yaw) {
   const double to_rad = std::acos(-1.0) / 180.0;
   const double cr = std::cos(roll * to_rad), sr = std::sin(roll * to_rad);

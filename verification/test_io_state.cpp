@@ -1,4 +1,4 @@
-// State files for `coop eval` (issue 2): the paper's moving state loads as written, optional
+// State files for `coop eval`: the paper's moving state loads as written, optional
 // disturbances are read, and every class of bad input is refused with file, key and reason.
 #include <cmath>
 

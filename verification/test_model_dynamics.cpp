@@ -33,7 +33,7 @@ Mat6 pointTwistMap(const Vec3& r) {
 }
 
 /// diag(m I, J): spatial inertia of a body about its reference point, when that point is the
-/// body's mass centre (true for the object COM and the EE bodies of DESIGN §3).
+/// body's mass centre (true for the object COM and the EE bodies of design §3).
 Mat6 bodyInertia(double m, const Mat3& J_world) {
   Mat6 M = Mat6::Zero();
   M.block<3, 3>(0, 0) = m * Mat3::Identity();

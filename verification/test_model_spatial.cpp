@@ -1,4 +1,4 @@
-// Spatial algebra of model/: roll-pitch-yaw, the orientation error of DESIGN §2, quaternion
+// Spatial algebra of model/: roll-pitch-yaw, the orientation error of design §2, quaternion
 // integration, the frame formulas of Appendix B (Eq. 45-51) and the rigid grasp (Eq. 8-10),
 // each against an independent construction or against finite differences of composed poses
 // along random smooth motions.

@@ -1,4 +1,4 @@
-// makeCooperativeModel refuses invalid parameters (DESIGN §9), naming the parameter.
+// makeCooperativeModel refuses invalid parameters (design §9), naming the parameter.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-// The printed equations (DESIGN §4): for each suspect spot, the printed form and the form that
+// The printed equations (design §4): for each suspect spot, the printed form and the form that
 // holds are evaluated and their errors measured against the truth -- the Simbody reference
 // (object accelerations, weld reactions) or finite differences (Hdot, Eq. 47). The computations
 // live in verification/lib (printed_equations.hpp), which `coop verify` runs too; this suite

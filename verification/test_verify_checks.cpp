@@ -160,7 +160,7 @@ TEST_CASE("verify: closed loop, reduced vs reference plant", "[verify][sim]") {
   CHECK(r.figures.size() == 2);
 }
 
-TEST_CASE("verify: the paper's claims of DESIGN §7 and Fig. 7-14", "[verify][sim]") {
+TEST_CASE("verify: the paper's claims of design §7 and Fig. 7-14", "[verify][sim]") {
   const CheckResult r = checkPaperClaims(quickContext());
   show(r);
   CHECK(r.passed);
@@ -186,4 +186,32 @@ TEST_CASE("verify: closed loop with noise is reported, not judged", "[verify][si
   // The known finding: the specified sensor noise drives Y to centimetres RMS, beyond the 1 cm
   // depth (noise off, the Y error after settling is micrometres).
   CHECK(r.worst_error > 0.01);
+}
+
+TEST_CASE("verify: checks run in parallel give the serial run's results, in registry order",
+          "[verify][framework]") {
+  const CheckRegistry registry =
+      builtinChecks().filtered({"reduced_vs_newton_euler", "reduced_vs_reference",
+                                "coriolis_skew_symmetry", "appendix_b", "tool_jacobian"});
+  REQUIRE(registry.checks().size() == 5);
+  CheckRunOptions serial;
+  serial.jobs = 1;
+  serial.progress = coop::io::ProgressMode::Quiet;
+  CheckRunOptions parallel = serial;
+  parallel.jobs = 3;
+  const std::vector<CheckResult> a = runChecks(registry, quickContext(), serial);
+  const std::vector<CheckResult> b = runChecks(registry, quickContext(), parallel);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    INFO(a[k].name);
+    CHECK(a[k].name == registry.checks()[k].name);
+    CHECK(b[k].name == a[k].name);
+    CHECK(b[k].worst_error == a[k].worst_error);  // bit for bit
+    CHECK(b[k].worst_at == a[k].worst_at);
+    CHECK(b[k].samples == a[k].samples);
+    CHECK(b[k].passed == a[k].passed);
+    REQUIRE(b[k].rows.size() == a[k].rows.size());
+    for (std::size_t i = 0; i < a[k].rows.size(); ++i)
+      CHECK(b[k].rows[i].value == a[k].rows[i].value);
+  }
 }

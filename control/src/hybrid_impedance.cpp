@@ -23,7 +23,7 @@ Vec6 toolPoseError(const Pose& tool_C, const Pose& reference_C) {
   return poseError(tool_C, reference_C);
 }
 
-// Eq. 4 (sign of h_e as DESIGN §2/§5), per axis with the selection S.
+// Eq. 4 (sign of h_e as design §2/§5), per axis with the selection S.
 Vec6 hybridImpedanceAcceleration(const HybridImpedanceParameters& p, const Motion& tool_C,
                                  const Vec6& h_e_C, const ToolReference& reference) {
   const Vec6 e = toolPoseError(tool_C.pose, reference.pose);

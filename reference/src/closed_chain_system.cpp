@@ -174,7 +174,7 @@ const CooperativeInput& ClosedChainSystem::inputsAt(const SimTK::State& s) const
   return inputs_.scratch;
 }
 
-// Eq. 7 (DESIGN §3), from the EE body's own pose and twist; the desired EE motion follows
+// Eq. 7 (design §3), from the EE body's own pose and twist; the desired EE motion follows
 // from the desired object motion by the rigid grasp (Eq. 8-10).
 Vec6 ClosedChainSystem::impedanceWrench(int i, const SimTK::State& s,
                                         const CooperativeInput& input) const {

@@ -1,6 +1,6 @@
 // Allocation guard of the controller (its own executable, control_alloc_tests): a control
 // step (HIC + frames + inverse dynamics + distribution + coordination), the plants' input
-// function and a control period of the reduced plant perform no heap allocation (DESIGN §9).
+// function and a control period of the reduced plant perform no heap allocation (design §9).
 //
 // The two counters (operator new and the C allocator, allocation_counter.cpp) are shared with
 // alloc/test_model_alloc.cpp. The first test case shows that both counters see a

@@ -1,4 +1,4 @@
-// An independent solver of the plant of DESIGN §3: the object and N virtual end-effector
+// An independent solver of the plant of design §3: the object and N virtual end-effector
 // bodies, each with its own Newton-Euler equation, joined by rigid grasps (welds) whose
 // reaction wrenches are unknowns. It solves the dense KKT system
 //

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,11 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <sstream>
+#include <thread>
+
+#include "coop/io/progress.hpp"
 
 #ifndef COOP_BUILD_TYPE
 #define COOP_BUILD_TYPE "unknown"
@@ -184,35 +189,61 @@ std::vector<std::string> VerificationRun::failedChecks() const {
   return failed;
 }
 
-std::vector<CheckResult> runChecks(const CheckRegistry& registry, const CheckContext& context) {
-  const bool terminal = isatty(fileno(stderr)) != 0;
-  std::vector<CheckResult> results;
-  const std::size_t n = registry.checks().size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const Check& check = registry.checks()[k];
-    if (terminal) {
-      std::cerr << "\r\033[K[" << k + 1 << "/" << n << "] " << check.name << " ..." << std::flush;
-    }
-    const auto start = std::chrono::steady_clock::now();
-    CheckResult r;
-    try {
-      r = check.run(context);
-    } catch (const std::exception& e) {
-      r = CheckResult();
-      r.passed = false;
-      r.worst_error = std::nan("");
-      r.notes.push_back(std::string("the check stopped with an error: ") + e.what());
-    }
-    if (r.name.empty()) r.name = check.name;
-    if (r.title.empty()) r.title = check.title;
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (terminal) {
-      std::cerr << "\r\033[K[" << k + 1 << "/" << n << "] " << r.name << ": "
-                << (r.passed ? "PASS" : "FAIL") << " (" << r.seconds << " s)\n"
-                << std::flush;
-    }
-    results.push_back(std::move(r));
+namespace {
+
+/// One check, timed; an exception becomes a failed result carrying its message.
+CheckResult runOneCheck(const Check& check, const CheckContext& context) {
+  const auto start = std::chrono::steady_clock::now();
+  CheckResult r;
+  try {
+    r = check.run(context);
+  } catch (const std::exception& e) {
+    r = CheckResult();
+    r.passed = false;
+    r.worst_error = std::nan("");
+    r.notes.push_back(std::string("the check stopped with an error: ") + e.what());
   }
+  if (r.name.empty()) r.name = check.name;
+  if (r.title.empty()) r.title = check.title;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace
+
+int defaultCheckJobs() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1 : static_cast<int>(cores);
+}
+
+std::vector<CheckResult> runChecks(const CheckRegistry& registry, const CheckContext& context,
+                                   const CheckRunOptions& options) {
+  const std::vector<Check>& checks = registry.checks();
+  const std::size_t n = checks.size();
+  std::vector<CheckResult> results(n);
+  io::ProgressReporter progress("coop verify", static_cast<double>(n), "checks", options.progress);
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  std::atomic<std::size_t> next{0};
+  // Each worker takes the next check in registry order; results keep that order, and every
+  // check draws from its own seed (CheckContext::seedFor), so any number of jobs gives the
+  // serial run's results.
+  auto worker = [&] {
+    for (std::size_t k = next++; k < n; k = next++) {
+      results[k] = runOneCheck(checks[k], context);
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      progress.update(static_cast<double>(done),
+                      results[k].name + (results[k].passed ? " passed" : " FAILED"));
+    }
+  };
+  const std::size_t jobs =
+      std::min<std::size_t>(n, static_cast<std::size_t>(std::max(1, options.jobs)));
+  std::vector<std::thread> threads;
+  for (std::size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads) t.join();
+  progress.finish();
   return results;
 }
 

@@ -1,4 +1,4 @@
-// The closed loop of Fig. 4 (DESIGN §5-7) in `coop verify`: the reduced and the reference
+// The closed loop of Fig. 4 (design §5-7) in `coop verify`: the reduced and the reference
 // plants against each other, the paper's claims (Fig. 7-14) judged by the simulation's own
 // summary (sim::acceptanceChecks), and the RMS errors with noise on. Every run goes through
 // sim::runClosedLoop, the one closed loop of the project; the figures of Fig. 7-14 are the SVGs
@@ -217,11 +217,11 @@ CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double d
                                bool quick) {
   CheckResult r;
   r.name = "paper_claims";
-  r.title = "DESIGN §7: the paper's claims (Fig. 7-14) on the reduced plant, noise off";
+  r.title = "design §7: the paper's claims (Fig. 7-14) on the reduced plant, noise off";
   const RecordedRun run = runPaperScenario(scenario, sim::PlantKind::Reduced, duration, false);
   const std::vector<sim::AcceptanceCheck> claims = sim::acceptanceChecks(scenario, run.result);
   r.compared =
-      "the reduced plant's closed loop on the scenario against the claims of DESIGN §7, "
+      "the reduced plant's closed loop on the scenario against the claims of design §7, "
       "as `coop simulate` judges them in summary.json (sim::acceptanceChecks)";
   r.metric = "number of claims that fail (of " + std::to_string(claims.size()) +
              "), an incomplete run counting as all failed";
@@ -254,7 +254,7 @@ CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double d
 CheckResult checkClosedLoopNoise(const CheckContext& context) {
   CheckResult r;
   r.name = "closed_loop_noise";
-  r.title = "Closed loop with noise on (DESIGN §6-7): RMS errors (informational)";
+  r.title = "Closed loop with noise on (design §6-7): RMS errors (informational)";
   r.informational = true;
   const CheckedScenario checked = checkedScenario(context);
   const sim::ClosedLoopScenario& scenario = checked.scenario;

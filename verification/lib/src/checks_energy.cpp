@@ -43,7 +43,7 @@ double kineticEnergy(const CooperativeModel& model, const ObjectState& x) {
 }
 
 /// Potential of the arm springs about the desired EE poses that the rigid grasp gives from the
-/// desired object pose (Eq. 24): sum 1/2 dp^T k_i dp + 4 kappa_i (1 - |eta_e|) (DESIGN §2).
+/// desired object pose (Eq. 24): sum 1/2 dp^T k_i dp + 4 kappa_i (1 - |eta_e|) (design §2).
 /// Needs isotropic kappa_i.
 double springPotential(const CooperativeModel& model, const ObjectState& x, const Pose& desired) {
   double U = 0.0;
@@ -56,7 +56,7 @@ double springPotential(const CooperativeModel& model, const ObjectState& x, cons
   return U;
 }
 
-/// Gravity potential of the object (the EE bodies are not under gravity, DESIGN §3).
+/// Gravity potential of the object (the EE bodies are not under gravity, design §3).
 double gravityPotential(const CooperativeModel& model, const ObjectState& x) {
   return -model.object.mass * model.gravity.dot(x.pose.p);
 }

@@ -84,7 +84,7 @@ json mat(const Mat3& m) {
   return j;
 }
 
-/// Quaternion as [w, x, y, z] (DESIGN §2: scalar first in files).
+/// Quaternion as [w, x, y, z] (design §2: scalar first in files).
 json quat(const Quat& q) {
   return json::array({q.w(), q.x(), q.y(), q.z()});
 }

@@ -1,4 +1,4 @@
-// The printed-equation adjudications of DESIGN §4 (printed_equations.hpp), moved from the
+// The printed-equation adjudications of design §4 (printed_equations.hpp), moved from the
 // reference suite: the computations are the ones test_reference_printed_equations.cpp ran
 // before, unchanged; the suite now calls these functions and asserts their numbers.
 #include "coop/verification/printed_equations.hpp"
@@ -619,7 +619,7 @@ std::vector<PrintedEquationAdjudication> adjudicatePrintedEquations() {
 CheckResult checkPrintedEquations(const CheckContext&) {
   CheckResult r;
   r.name = "printed_equations";
-  r.title = "DESIGN §4: the printed equations, each as printed and in the form that holds";
+  r.title = "design §4: the printed equations, each as printed and in the form that holds";
   r.compared =
       "each suspect spot of the print evaluated as printed and in the form that holds "
       "against "

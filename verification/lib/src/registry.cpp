@@ -38,14 +38,14 @@ CheckRegistry builtinChecks() {
   registry.add({"passivity", "Section 4.2: Eq. 27-32 passivity", checkPassivity});
   registry.add({"theorem1_regulation", "Theorem 1: regulation", checkTheorem1Regulation});
   registry.add(
-      {"printed_equations", "DESIGN §4: printed equations",
-       builtinOnly("printed_equations", "DESIGN §4: printed equations", checkPrintedEquations,
+      {"printed_equations", "design §4: printed equations",
+       builtinOnly("printed_equations", "design §4: printed equations", checkPrintedEquations,
                    "the printed-equation adjudications are statements about the "
                    "paper's print, independent of the system (run coop verify without "
                    "a scenario)")});
   registry.add(
       {"closed_loop_plants", "closed loop: reduced vs reference plant", checkClosedLoopPlants});
-  registry.add({"paper_claims", "DESIGN §7: paper claims (Fig. 7-14)", checkPaperClaims});
+  registry.add({"paper_claims", "design §7: paper claims (Fig. 7-14)", checkPaperClaims});
   registry.add({"closed_loop_noise", "closed loop with noise: RMS errors (informational)",
                 checkClosedLoopNoise});
   registry.add({"golden_regression", "golden regression: reference plant vs fixtures/golden",

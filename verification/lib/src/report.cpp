@@ -355,7 +355,7 @@ std::string markdownReport(const VerificationRun& run,
        << " | " << formatNumber(r.seconds) << " | " << mdEscape(summaryReason(r)) << " |\n";
 
   const auto printed = printedRows(run);
-  md << "\n## Printed equations (DESIGN §4)\n\n"
+  md << "\n## Printed equations (design §4)\n\n"
      << "Each suspect spot of the print, evaluated as printed and in the form that holds, "
         "against the truth named in the metric column.\n\n"
      << "| equation | spot | printed form | error as printed | form that holds | error of the "
@@ -466,7 +466,7 @@ std::string htmlReport(const VerificationRun& run,
       << "</td><td class=\"num\">" << htmlEscape(summaryTolerance(r)) << "</td><td class=\"num\">"
       << r.samples << "</td><td class=\"num\">" << formatNumber(r.seconds) << "</td><td>"
       << htmlEscape(summaryReason(r)) << "</td></tr>\n";
-  h << "</table>\n<h2>Printed equations (DESIGN §4)</h2>\n<p>Each suspect spot of the print, "
+  h << "</table>\n<h2>Printed equations (design §4)</h2>\n<p>Each suspect spot of the print, "
        "evaluated as printed and in the form that holds, against the truth named in the metric "
        "column.</p>\n<table><tr><th>equation</th><th>spot</th><th>printed form</th><th>error "
        "as printed</th><th>form that holds</th><th>error of the form that holds</th>"

@@ -1,4 +1,4 @@
-// The centralized force/position controller of Fig. 3-4 (DESIGN §5). One control step:
+// The centralized force/position controller of Fig. 3-4 (design §5). One control step:
 //  1. measured object pose and twist, measured h_e (sensor);
 //  2. tool motion from the object's by Appendix B (Eq. 45, 50-51 = Eq. 8-10 with the tool
 //     frame), into {C} (Eq. 25, Eq. 48-49);

@@ -1,11 +1,11 @@
-// The peeling environment (DESIGN §6, the paper's Eq. 35-36 as we read them).
+// The peeling environment (design §6, the paper's Eq. 35-36 as we read them).
 //
 // The surface is the X-Z plane of the constraint frame {C}; material lies where ^C y > 0.
 // Depth of cut d_m = max(0, ^C y_t). With the tangential tool velocity v_tan (the {C} x and z
 // components of the tool point's velocity), the machining model acting ON THE TOOL is
 //   force  -A_f d_m v_tan - A_n d_m |v_tan| e_y,   torque  -A_tau d_m |v_tan| e_y   (Eq. 36),
 // e_y the surface normal. h_e, the wrench the tool exerts on the environment (what the
-// force/torque sensor reads, DESIGN §2), is the negative of that, world components, about the
+// force/torque sensor reads, design §2), is the negative of that, world components, about the
 // tool point.
 //
 // Beside it the compliant surface (SpringDamperContact) and the interface both implement
@@ -68,7 +68,7 @@ class PeelingEnvironment final : public ContactModel {
   Mat3 R_WC_;
 };
 
-// Eq. 36 (DESIGN §6)
+// Eq. 36 (design §6)
 inline void PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v, Vec6& h_e) const {
   const PeelingEnvironmentParameters& p = parameters_;
   const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, p_Wt);

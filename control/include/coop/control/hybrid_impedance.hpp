@@ -2,10 +2,10 @@
 //
 // Axes are [x, y, z, rx, ry, rz] of {C}. A diagonal selection marks each axis as a position
 // axis or a force axis. With e = ^C x_t - ^C x_t^d (rotations: coop::orientationError of the
-// {C} quaternions) and h_e the wrench the tool exerts on the environment (DESIGN §2):
+// {C} quaternions) and h_e the wrench the tool exerts on the environment (design §2):
 //   position axis:  M_t e'' + D_t e' + K_t e = -h_e
 //   force axis:     M_t x'' + D_t (x' - x'^d) = h_t^d - h_e
-// Both in one line (Eq. 4 with the sign of h_e that holds for our convention, DESIGN §5):
+// Both in one line (Eq. 4 with the sign of h_e that holds for our convention, design §5):
 //   ^C xdd_t^t = ^C xdd_t^d - M_t^-1 (D_t (xd - xd^d) + (I - S) K_t e - S h_t^d + h_e),
 // S the selection of force axes. The print has "+h_t^d - h_e" inside the bracket, i.e. h_e of
 // the environment on the tool (the opposite of Eq. 5's sign).

@@ -1,4 +1,4 @@
-// Band-limited white noise as Simulink's block makes it (DESIGN §6): a Gaussian sample held
+// Band-limited white noise as Simulink's block makes it (design §6): a Gaussian sample held
 // for the sample time Ts, with variance power / Ts, on each channel; seeded and
 // platform-independent (std::mt19937_64, whose output the standard fixes, and our own
 // Box-Muller transform instead of std::normal_distribution, whose algorithm it does not).

@@ -1,4 +1,4 @@
-// Task supervisor for the paper's peeling raster (DESIGN §7, Fig. 6), in the constraint frame
+// Task supervisor for the paper's peeling raster (design §7, Fig. 6), in the constraint frame
 // {C}: for 0 <= t < plunge_duration the tool plunges to the depth with zero tangential force
 // references; then force legs -X until ^C x_t <= x_min, -Z until z_step lower, +X until
 // ^C x_t >= x_max, -Z z_step, repeated. The inactive tangential axis has reference 0.

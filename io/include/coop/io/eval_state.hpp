@@ -1,4 +1,4 @@
-// State files for `coop eval` (issue 2): one state of the object and the inputs of Eq. 13.
+// State files for `coop eval`: one state of the object and the inputs of Eq. 13.
 //
 //   object:  {position: [..], orientation: [w, x, y, z], velocity: [..], angular_velocity: [..]}
 //   desired: {position: [..], orientation: [w, x, y, z], velocity: [..], angular_velocity: [..],

@@ -1,4 +1,4 @@
-// The one exception type for bad input files (DESIGN §9): it names the file, the key and the
+// The one exception type for bad input files (design §9): it names the file, the key and the
 // reason, and the CLI prints it as a single line and exits with code 2.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Scenario files (issue 2): the cooperative system's parameters, validated.
+// Scenario files: the cooperative system's parameters, validated.
 //
 //   gravity: [0, 0, -9.81]        # optional (this default)
 //   object:

@@ -1,6 +1,6 @@
 // Small, strict readers for YAML input files (scenario, state, and the sections later parts add:
 // controller, environment, task, ...). Every reader refuses what it cannot use with an
-// InputError naming the file, the dotted key and the reason (DESIGN §9): a missing key, a wrong
+// InputError naming the file, the dotted key and the reason (design §9): a missing key, a wrong
 // type or size, NaN/Inf, a zero or non-unit quaternion, an asymmetric or indefinite matrix, an
 // unknown (misspelled) key.
 //
@@ -150,7 +150,7 @@ Mat3 readPositiveSemiDefiniteMatrix3(const YamlValue& value);
 /// A unit quaternion [w, x, y, z]: normalized when its norm is within 1e-6 of 1, refused
 /// beyond and when zero.
 Quat readQuaternion(const YamlValue& value);
-/// Roll, pitch, yaw in degrees about the fixed X, Y, Z axes (DESIGN §2) as a unit quaternion.
+/// Roll, pitch, yaw in degrees about the fixed X, Y, Z axes (design §2) as a unit quaternion.
 Quat readRpyDeg(const YamlValue& value);
 
 /// A pose from the entries of a map: `position` [x, y, z] and exactly one of `rpy_deg`

@@ -22,7 +22,7 @@
 // specification this fast implementation is tested against (verification/test_model_textbook.cpp)
 // and the baseline of its speed guard (docs/performance.md).
 //
-// Where the print differs from the exact reduction (DESIGN §4), the exact form is computed
+// Where the print differs from the exact reduction (design §4), the exact form is computed
 // and the printed one is offered beside it, named `...AsPrinted`:
 //  - Eq. 14-15 leave out the gyroscopic terms of anisotropic J_i (w x J_i w); they are in
 //    `coriolis` (exact) and the storage/inertia use J_i in world components.

@@ -1,8 +1,8 @@
 // Spatial algebra of coop: fixed-size types, skew matrices, unit quaternions, roll-pitch-yaw,
-// the orientation error of DESIGN §2, and the frame formulas of the paper's Appendix B
+// the orientation error of design §2, and the frame formulas of the paper's Appendix B
 // (Eq. 45-51).
 //
-// Conventions (DESIGN §2): world frame {W}, Z up. A pose x = [p; q] holds the position of a
+// Conventions (design §2): world frame {W}, Z up. A pose x = [p; q] holds the position of a
 // frame origin and its orientation; quaternions are q = [eta, eps] = [w, x, y, z] in files and
 // interfaces (Eigen stores x, y, z, w: convert only with quatFromWxyz / quatToWxyz). A twist is
 // [v; w] (velocity of the frame origin, angular velocity), an acceleration [a; alpha], a wrench
@@ -59,13 +59,13 @@ inline Vec4 quatToWxyz(const Quat& q) {
   return Vec4(q.w(), q.x(), q.y(), q.z());
 }
 
-/// Roll-pitch-yaw (radians) about the fixed axes X, then Y, then Z (DESIGN §2):
+/// Roll-pitch-yaw (radians) about the fixed axes X, then Y, then Z (design §2):
 /// q = qz(yaw) (x) qy(pitch) (x) qx(roll).
 Quat quatFromRpy(const Vec3& rpy_rad);
 /// The same with angles in degrees, as fixtures store them (keys ending in `_deg`).
 Quat quatFromRpyDeg(const Vec3& rpy_deg);
 
-/// Orientation error of q against q_d (DESIGN §2): e = 2 sgn(eta_e) eps_e with
+/// Orientation error of q against q_d (design §2): e = 2 sgn(eta_e) eps_e with
 /// q_e = q (x) conj(q_d), world frame (3). The rotational spring torque is -kappa e.
 /// (Inline: it is in every model evaluation.)
 inline Vec3 orientationError(const Quat& q, const Quat& q_d) {

@@ -7,7 +7,7 @@
 // Every function takes the model's parameters, the object state and the inputs as they are and
 // recomputes what it needs; it may allocate (the grasp matrix, the grasp-wrench list). Frames,
 // units and sign conventions are those of cooperative.hpp. Where the print does not hold
-// (DESIGN §4) the form that holds is transcribed, as the fast model computes it:
+// (design §4) the form that holds is transcribed, as the fast model computes it:
 //  - M_i, J_o and J_i enter in world components, J^W = R J R^T with the body's own rotation;
 //  - C is the Christoffel-consistent matrix, with the gyroscopic terms w x J w of every body
 //    (Eq. 15 prints neither); coriolisMatrixAsPrinted is Eq. 15 as printed;

@@ -1,4 +1,4 @@
-// The closed-chain reference of the plant of DESIGN §3, built on Simbody: the ground truth the
+// The closed-chain reference of the plant of design §3, built on Simbody: the ground truth the
 // reduced model (model/, Eq. 13-21) is verified against.
 //
 // The Simbody system, for any N >= 1:
@@ -10,7 +10,7 @@
 //  - one Constraint::Weld per arm between the EE body (identity frame) and the object at the
 //    grasp pose ^O x_i (Eq. 8), so the system is a set of closed chains through ground.
 // Forces (one Force::Custom):
-//  - on EE body i, the arm impedance law (Eq. 7, DESIGN §3), evaluated from the EE body's own
+//  - on EE body i, the arm impedance law (Eq. 7, design §3), evaluated from the EE body's own
 //    pose and twist as Simbody integrates them:
 //      F_i = M_i xdd_i^d + D_i (xd_i^d - xd_i) + [k_i (p_i^d - p_i); -kappa_i e(q_i, q_i^d)]
 //            + h_i^d + h~_i,   M_i xdd_i^d = [m_i a_i^d; J_i^W alpha_i^d],

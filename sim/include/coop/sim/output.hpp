@@ -1,4 +1,4 @@
-// What `coop simulate` writes (issue 4): trajectory.csv, summary.json and the SVG figures of
+// What `coop simulate` writes: trajectory.csv, summary.json and the SVG figures of
 // the paper's Fig. 7-14 (gnuplot). Every file is written under a temporary name and renamed
 // when complete. Same scenario, plant and seed: the same bytes in trajectory.csv and the
 // figures; summary.json differs only in its wall_time_s and real_time_factor entries.

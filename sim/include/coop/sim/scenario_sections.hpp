@@ -1,5 +1,5 @@
-// Reads the closed-loop sections of a scenario file (issue 4): `controller`, `environment`,
-// `task`, `simulation` and `noise` (see fixtures/paper_peeling.yaml for every key, DESIGN
+// Reads the closed-loop sections of a scenario file: `controller`, `environment`,
+// `task`, `simulation` and `noise` (see fixtures/paper_peeling.yaml for every key, design
 // §5-7 for their meaning). Every key is required unless marked optional below; unknown keys
 // are refused.
 //

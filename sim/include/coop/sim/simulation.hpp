@@ -1,7 +1,7 @@
 // The closed loop of Fig. 4 on either plant: controller at a fixed rate with zero-order hold,
 // task supervisor (control::TaskSupervisor), a contact model acting inside the integration
 // (control::ContactModel), sensor and object noise, and the metrics the paper's Figures 7-14
-// show (DESIGN §5-7). ClosedLoop is the loop itself (one step() per control period, observers
+// show (design §5-7). ClosedLoop is the loop itself (one step() per control period, observers
 // for recording and metrics); runClosedLoop runs it to the end.
 #pragma once
 
@@ -19,7 +19,7 @@
 
 namespace coop::sim {
 
-/// Band-limited white noise of DESIGN §6.
+/// Band-limited white noise of design §6.
 struct NoiseParameters {
   bool enabled = true;
   std::uint64_t seed = 1;
@@ -38,7 +38,7 @@ struct SimulationParameters {
   double constraint_tolerance = 1e-6;  ///< a larger weld error stops the run (diverged)
 };
 
-/// The claims of DESIGN §7 the summary checks (noise off).
+/// The claims of design §7 the summary checks (noise off).
 struct AcceptanceParameters {
   double settling_band = 0.02;    ///< fraction of the depth step
   double settling_time = 1.5;     ///< [s]
@@ -250,7 +250,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& scenario, Plant& plant,
 /// tool's initial orientation, a force axis whose reference is zero throughout the task.
 std::vector<std::string> sanityWarnings(const ClosedLoopScenario& scenario);
 
-/// One acceptance check of DESIGN §7.
+/// One acceptance check of design §7.
 struct AcceptanceCheck {
   std::string name;
   double value = 0.0;
@@ -259,7 +259,7 @@ struct AcceptanceCheck {
   std::string description;
 };
 
-/// The checks of DESIGN §7 (meaningful with noise off).
+/// The checks of design §7 (meaningful with noise off).
 std::vector<AcceptanceCheck> acceptanceChecks(const ClosedLoopScenario& scenario,
                                               const RunResult& result);
 

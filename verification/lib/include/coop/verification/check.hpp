@@ -1,4 +1,4 @@
-// The framework of `coop verify` (issue 5): a check is a named function that compares one
+// The framework of `coop verify`: a check is a named function that compares one
 // thing with another over a number of samples and returns a CheckResult (tolerance, worst
 // measured error, pass/fail, extra rows, figure data and printed-equation adjudications).
 // Checks live in a CheckRegistry; runChecks runs them in order with a progress line and
@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "coop/io/progress.hpp"
 #include "coop/verification/reference_results.hpp"  // PrintedEquationResult, shared with the reference suites
 
 namespace coop::verification {
@@ -164,8 +165,20 @@ struct VerificationRun {
   std::vector<std::string> failedChecks() const;
 };
 
-/// Runs every check of `registry`. A check that throws becomes a failed result whose note is
-/// the exception's message. Shows "[k/n] name" on stderr when stderr is a terminal.
-std::vector<CheckResult> runChecks(const CheckRegistry& registry, const CheckContext& context);
+/// How runChecks runs the checks.
+struct CheckRunOptions {
+  int jobs = 1;  ///< checks run at the same time (threads); the results do not depend on it
+  io::ProgressMode progress = io::ProgressMode::Automatic;  ///< progress on stderr
+};
+
+/// The number of cores: the default of `coop verify --jobs`.
+int defaultCheckJobs();
+
+/// Runs every check of `registry`, `options.jobs` at a time, and returns the results in the
+/// registry's order (identical for any number of jobs: each check has its own seed). A check
+/// that throws becomes a failed result whose note is the exception's message. Progress on
+/// stderr (coop/io/progress.hpp).
+std::vector<CheckResult> runChecks(const CheckRegistry& registry, const CheckContext& context,
+                                   const CheckRunOptions& options = CheckRunOptions());
 
 }  // namespace coop::verification

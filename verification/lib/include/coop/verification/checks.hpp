@@ -53,7 +53,7 @@ CheckResult checkPassivity(const CheckContext& context);
 CheckResult checkTheorem1Regulation(const CheckContext& context);
 
 // ---------------------------------------------------------------------------------------
-// The closed loop (DESIGN §5-7) on the paper's scenario (checks_closed_loop.cpp)
+// The closed loop (design §5-7) on the paper's scenario (checks_closed_loop.cpp)
 
 /// fixtures/paper_peeling.yaml of the source tree this library was built from.
 std::string paperScenarioPath();
@@ -63,7 +63,7 @@ std::string paperScenarioPath();
 /// 1e-4 N, each as a fraction of its tolerance; plant-difference traces as figures.
 CheckResult checkClosedLoopPlants(const CheckContext& context);
 
-/// The claims of DESIGN §7 (Fig. 7-14) on the reduced plant, noise off (quick: 50 s, the
+/// The claims of design §7 (Fig. 7-14) on the reduced plant, noise off (quick: 50 s, the
 /// first raster row and Z step; full: the scenario's 200 s), judged by sim::acceptanceChecks
 /// (the summary of `coop simulate`); the paper's Fig. 7-14 as figures.
 CheckResult checkPaperClaims(const CheckContext& context);

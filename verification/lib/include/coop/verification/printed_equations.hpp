@@ -1,4 +1,4 @@
-// The printed-equation adjudications of DESIGN §4 (issue 3, moved here for issue 5): for each
+// The printed-equation adjudications of design §4: for each
 // suspect spot of the print, the printed form and the form that holds are evaluated and their
 // errors measured against the truth -- the Simbody reference (object accelerations, weld
 // reactions) or finite differences (Hdot, Eq. 47). Each function returns the record and the

@@ -1,5 +1,5 @@
-// Machine-readable results of the reference cross-verification (issue 3), read by the
-// verification report (issue 5). One JSON file per check in the directory named by the
+// Machine-readable results of the reference cross-verification, read by the
+// verification report. One JSON file per check in the directory named by the
 // environment variable COOP_RESULTS_DIR (default: the current directory).
 // Header-only; nlohmann-json is header-only too.
 #pragma once
@@ -39,7 +39,7 @@ inline void writeResult(const std::string& file_name, const nlohmann::json& resu
     throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
-/// One printed-equation adjudication (DESIGN §4): the printed form and the form that holds,
+/// One printed-equation adjudication (design §4): the printed form and the form that holds,
 /// each with its measured error against the truth (the reference, or finite differences).
 struct PrintedEquationResult {
   std::string equation;      ///< "Eq. 6"
