@@ -94,4 +94,19 @@ read -r -a pc_flags <<<"$(PKG_CONFIG_PATH="$prefix/lib/pkgconfig" pkg-config --c
   -Wl,-rpath,"$prefix/lib" -o "$work/feedforward_pc" || fail "pkg-config build failed"
 "$work/feedforward_pc" "$scenario" "$state" >"$work/feedforward_pc.json"
 compare_with_eval "$work/feedforward_pc.json" || fail "the pkg-config build differs from coop eval"
+# The installed coop is relocatable: from another directory, with no COOP_DATA_DIR, it finds its
+# built-in scenarios and goldens in <prefix>/share/coop (the build tree is not on its search
+# path), verifies (the closed-loop and golden checks load them) and checks the goldens.
+mkdir -p "$work/elsewhere"
+(
+  cd "$work/elsewhere"
+  unset COOP_DATA_DIR
+  "$prefix/bin/coop" verify --quick --quiet --only closed_loop_plants --only golden_regression \
+    --out "$work/elsewhere/verify" >"$work/verify.log" 2>&1 ||
+    fail "the installed coop verify failed: $(tail -n 3 "$work/verify.log")"
+  "$prefix/bin/coop" golden check "$data/golden" >"$work/golden.log" 2>&1 ||
+    fail "the installed coop golden check failed: $(tail -n 3 "$work/golden.log")"
+)
+grep -q "paper_reference_20s" "$work/golden.log" || fail "golden check did not compare the paper case"
+echo "install_test: the installed coop verifies and checks its goldens from another directory"
 echo "install_test: passed"

@@ -1,7 +1,6 @@
 # Base of study (a) (studies/controller_model.yaml): the paper case with a `controller_model`
 # section, what the controller believes about the object and the arms; here equal to the
-# plant's `object` and `arms`, so that the sweep's axes have keys to change. Needs the
-# optional controller_model section of the scenario loader (not in this tree's loader yet).
+# plant's `object` and `arms`, so that the sweep's axes have keys to change.
 # The paper's case (Section 5; Eq. 33-35). SI units; angles in degrees (keys ending in _deg).
 # Poses of grasps and tool are in the object frame {O} (COM frame).
 gravity: [0, 0, -9.81]
@@ -74,12 +73,9 @@ controller_model:
     inertia: 8.0
     tool: {position: [-2, 4, 2], rpy_deg: [0, 0, 0]}
   arms:
-    - name: arm1
-      grasp: {position: [1, -1, 1], rpy_deg: [30, -30, 20]}
+    - grasp: {position: [1, -1, 1], rpy_deg: [30, -30, 20]}
       impedance: {mass: 1.2, inertia: 1.3, damping: 12, stiffness: 2.3, rot_damping: 10, rot_stiffness: 5}
-    - name: arm2
-      grasp: {position: [1, 2, 1], rpy_deg: [0, 0, 40]}
+    - grasp: {position: [1, 2, 1], rpy_deg: [0, 0, 40]}
       impedance: {mass: 1.2, inertia: 1.3, damping: 12, stiffness: 2.3, rot_damping: 10, rot_stiffness: 5}
-    - name: arm3
-      grasp: {position: [-2, -1, 1], rpy_deg: [-30, 30, -20]}
+    - grasp: {position: [-2, -1, 1], rpy_deg: [-30, 30, -20]}
       impedance: {mass: 1.2, inertia: 1.3, damping: 12, stiffness: 2.3, rot_damping: 10, rot_stiffness: 5}
