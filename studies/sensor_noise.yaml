@@ -2,10 +2,10 @@
 # The paper case with the sensor noise power on a log grid from 1e-6 to 0.2 (the fixture's
 # literal reading), 20 noise seeds each. The object disturbance is switched off so that the
 # sensor noise alone is measured (with its fixture power 1 the raster breaks even at a sensor
-# power of 1e-6). 60 s cover the plunge, two X passes and the Z step between them.
+# power of 1e-6). The paper's 200 s (docs/sweeps.md also gives a 60 s run).
 base: ../fixtures/paper_peeling.yaml
 plant: reduced
-duration: 60
+duration: 200
 set:
   noise.enabled: true
   noise.disturbance_power: 0.0
