@@ -77,7 +77,7 @@ void runSimulateCommand(const SimulateOptions& o) {
   auto plant = sim::makePlant(kind, scenario.model, scenario.simulation.reduced,
                               scenario.simulation.reference);
   const sim::RunResult result = sim::runClosedLoop(scenario, *plant, run);
-  progress.finish();
+  if (result.complete) progress.finish();
 
   const sim::RunDescription description{o.scenario_path};
   sim::writeTrajectoryCsv(output->stagedPath(csv), scenario, result, description);

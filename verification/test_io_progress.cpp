@@ -71,6 +71,21 @@ TEST_CASE("progress: terminal mode rewrites one line and ends it once") {
         std::string("\rverify: 0 / 4 checks (  0 %), ETA ?: a long check name").size());
 }
 
+TEST_CASE("progress: plain work shorter than one interval prints nothing, not even the end") {
+  std::FILE* f = std::tmpfile();
+  double now = 0.0;
+  {
+    ProgressReporter progress("x", 10.0, "s", ProgressMode::Plain, f, [&] { return now; });
+    for (int k = 0; k <= 10; ++k) {
+      now = 0.5 * k;
+      progress.update(k);
+    }
+    progress.finish();
+  }
+  CHECK(contents(f).empty());
+  std::fclose(f);
+}
+
 TEST_CASE("progress: quiet prints nothing, and a pipe is not a terminal") {
   std::FILE* f = std::tmpfile();
   {

@@ -64,7 +64,8 @@ void ProgressReporter::update(double done, const std::string& what) {
 
 void ProgressReporter::finish() {
   if (mode_ == ProgressMode::Quiet || finished_) return;
-  print(total_, std::string(), true);
+  // Work that ended before the first plain line leaves a log untouched.
+  if (mode_ == ProgressMode::Terminal || printed_) print(total_, std::string(), true);
   finished_ = true;
 }
 
@@ -97,6 +98,7 @@ void ProgressReporter::print(double done, const std::string& what, bool final_li
     std::fputc('\n', stream_);
   }
   std::fflush(stream_);
+  printed_ = true;
 }
 
 }  // namespace coop::io

@@ -41,7 +41,8 @@ class ProgressReporter {
 
   /// Work done so far (0 <= done <= total) and, optionally, what is being done now.
   void update(double done, const std::string& what = std::string());
-  /// Ends the line (terminal) or prints the closing line (plain): the total time taken.
+  /// Ends the line (terminal) or, when a plain line was printed, prints the closing line with
+  /// the total time taken (plain work shorter than plain_interval prints nothing).
   void finish();
 
   /// The mode in effect (Automatic resolved).
@@ -63,6 +64,7 @@ class ProgressReporter {
   double start_ = 0.0;
   double next_print_ = 0.0;
   bool finished_ = false;
+  bool printed_ = false;  ///< a line was printed
   std::size_t last_width_ = 0;
 };
 
