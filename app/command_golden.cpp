@@ -20,6 +20,7 @@
 
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/io/progress.hpp"
 #include "coop/io/sha256.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/verification/check.hpp"
@@ -37,6 +38,7 @@ struct GoldenOptions {
   bool update = false;
   bool quick = false;
   bool json = false;
+  bool quiet = false;  // no progress on stderr
   std::string junit;
   std::vector<std::string> cases;
   std::string scenario;
@@ -116,7 +118,7 @@ void runRecord(const GoldenOptions& o) {
 }
 
 /// Re-records the named cases (all when `names` is empty) in place.
-void runUpdate(const std::string& directory, const std::vector<std::string>& names) {
+void runUpdate(const std::string& directory, const std::vector<std::string>& names, bool quiet) {
   v::GoldenSet set = v::readGoldenSet(directory);
   for (const std::string& name : names) {
     bool found = false;
@@ -126,6 +128,11 @@ void runUpdate(const std::string& directory, const std::vector<std::string>& nam
                            "no such case");
   }
   v::GoldenSet updated = set;
+  const std::size_t selected_count = names.empty() ? set.cases.size() : names.size();
+  io::ProgressReporter progress("coop golden update", double(selected_count), "cases",
+                                io::progressMode(quiet));
+  std::size_t done = 0;
+  std::ostringstream changes;  // printed once the progress line is closed
   for (std::size_t i = 0; i < set.cases.size(); ++i) {
     v::GoldenCase c = set.cases[i];
     bool selected = names.empty();
@@ -136,26 +143,32 @@ void runUpdate(const std::string& directory, const std::vector<std::string>& nam
           (std::filesystem::path(directory) / c.scenario).lexically_normal().string());
     const std::string record_command = c.command;
     stamp(c, record_command.empty() ? "coop golden update" : record_command);
-    std::cerr << "simulating " << c.name << "\n";
+    progress.update(double(done), c.name);
     const v::GoldenTrajectory g = v::simulateGoldenCase(c, directory);
-    std::cout << c.name << ".csv against the previous version:\n";
-    printDifferences(std::cout, v::compareGoldenTrajectories(set.trajectories[i], g));
+    progress.update(double(++done), c.name);
+    changes << c.name << ".csv against the previous version:\n";
+    printDifferences(changes, v::compareGoldenTrajectories(set.trajectories[i], g));
     updated.cases[i] = c;
     updated.trajectories[i] = g;
   }
+  progress.finish();
   v::writeGoldenSet(directory, updated);
-  std::cout << "updated " << (names.empty() ? set.cases.size() : names.size()) << " of "
-            << set.cases.size() << " case(s) in " << directory << "\n";
+  std::cout << "updated " << selected_count << " of " << set.cases.size() << " case(s) in "
+            << directory << "\n";
 }
 
 void runCheck(const GoldenOptions& o) {
   const v::GoldenSet set = v::readGoldenSet(o.directory);
-  std::ostream& out = o.json ? std::cerr : std::cout;
+  std::ostringstream out;  // printed once the progress line is closed
   out << "golden set " << o.directory << ": " << set.cases.size() << " case(s)\n";
   std::vector<v::CheckResult> results;
   int regressions = 0, changed = 0;
+  io::ProgressReporter progress("coop golden check", double(set.cases.size()), "cases",
+                                io::progressMode(o.quiet));
   for (std::size_t i = 0; i < set.cases.size(); ++i) {
+    progress.update(double(i), set.cases[i].name);
     const v::GoldenCaseOutcome outcome = v::checkGoldenCase(set, i, o.directory, o.quick);
+    progress.update(double(i + 1), set.cases[i].name);
     results.push_back(v::goldenOutcomeResult(outcome, set.cases[i]));
     if (outcome.status == v::GoldenCaseOutcome::Status::ScenarioChanged) {
       ++changed;
@@ -171,13 +184,14 @@ void runCheck(const GoldenOptions& o) {
       out << "  REGRESSION: first above tolerance: " << outcome.firstAbove() << "\n";
     }
   }
+  progress.finish();
+  (o.json ? std::cerr : std::cout) << out.str() << std::flush;
   if (o.json) {
     const v::RunMetadata m = v::collectRunMetadata(v::CheckContext{}, "coop golden check");
     std::cout << v::resultsJson(results, m) << std::flush;
   }
   if (!o.junit.empty())
     sim::writeFileAtomically(o.junit, v::junitXml("coop golden check " + o.directory, results));
-  out << std::flush;
   if (regressions + changed > 0) {
     std::ostringstream message;
     message << regressions << " case(s) above tolerance, " << changed
@@ -185,7 +199,7 @@ void runCheck(const GoldenOptions& o) {
                "when the change is intended)";
     throw std::runtime_error(message.str());
   }
-  out << "every golden case matches within its tolerances\n";
+  (o.json ? std::cerr : std::cout) << "every golden case matches within its tolerances\n";
 }
 
 }  // namespace
@@ -201,6 +215,7 @@ void registerGoldenCommand(CLI::App& app) {
   golden->add_option("--dir", o->directory, "golden directory (default: the built-in set)");
   golden->add_flag("--update", o->update, "re-record every case in place");
   golden->add_flag("--quick", o->quick, "compare scenario cases over their first 4 s");
+  golden->add_flag("--quiet", o->quiet, "no progress line on stderr");
 
   CLI::App* record = golden->add_subcommand(
       "record", "Simulate SCENARIO and add (or replace) its case in DIR, keeping the others");
@@ -221,13 +236,15 @@ void registerGoldenCommand(CLI::App& app) {
   check->add_flag("--quick", o->quick, "compare scenario cases over their first 4 s");
   check->add_flag("--json", o->json, "results as JSON on stdout (the text goes to stderr)");
   check->add_option("--junit", o->junit, "write JUnit XML to FILE");
+  check->add_flag("--quiet", o->quiet, "no progress line on stderr");
   check->callback([o] { runCheck(*o); });
 
   CLI::App* update = golden->add_subcommand(
       "update", "Re-record cases of DIR in place (all, or --case NAME) and print what changed");
   update->add_option("dir", o->directory, "golden directory")->required();
   update->add_option("--case", o->cases, "only these cases (repeatable)");
-  update->callback([o] { runUpdate(o->directory, o->cases); });
+  update->add_flag("--quiet", o->quiet, "no progress line on stderr");
+  update->callback([o] { runUpdate(o->directory, o->cases, o->quiet); });
 
   golden->callback([o, golden] {
     if (!golden->get_subcommands().empty()) return;
@@ -236,7 +253,7 @@ void registerGoldenCommand(CLI::App& app) {
       throw io::InputError("command line", "--quick", "cannot be combined with --update");
     if (!o->update) return runCheck(*o);
     if (std::filesystem::exists(std::filesystem::path(o->directory) / "manifest.json"))
-      return runUpdate(o->directory, {});
+      return runUpdate(o->directory, {}, o->quiet);
     // A new directory: the built-in set.
     v::GoldenSet set;
     for (v::GoldenCase c : v::generateGoldenCases(o->directory)) {

@@ -25,6 +25,7 @@ struct SweepOptions {
   std::string shard = "0/1";
   std::size_t array_size = 16;
   std::string partition, time;
+  bool quiet = false;  // no progress on stderr
 };
 
 std::string ownExecutable() {
@@ -66,9 +67,11 @@ void registerSweepCommand(CLI::App& app) {
   run->add_option("--jobs", o->jobs, "worker threads (each run is single-threaded)")
       ->check(CLI::Range(1u, 1024u));
   run->add_option("--shard", o->shard, "I/N: only the runs whose index is I modulo N");
+  run->add_flag("--quiet", o->quiet, "no progress line on stderr");
   run->callback([o] {
     const study::Shard shard = study::parseShard(o->shard, "--shard");
-    const study::RunStatistics s = study::runSweep(o->directory, o->jobs, shard);
+    const study::RunStatistics s =
+        study::runSweep(o->directory, o->jobs, shard, io::progressMode(o->quiet));
     std::printf(
         "coop sweep run: shard %zu/%zu: %zu runs, %zu finished before, %zu run now (%zu "
         "succeeded) in %.3f s with %u jobs\n",

@@ -100,6 +100,12 @@ if(TARGET coop_verification)  # the `coop` target (app/) is defined after this f
                                        ${CMAKE_BINARY_DIR}/share/coop/fixtures/golden)
   set_tests_properties(golden_compare PROPERTIES TIMEOUT 300)
 endif()
+# Progress lines of simulate, golden and sweep: on a terminal, with --quiet, on a pipe.
+if(TARGET coop_study)
+  add_test(NAME progress_cli COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/progress_test.sh
+                                     $<TARGET_FILE:coop>)
+  set_tests_properties(progress_cli PROPERTIES TIMEOUT 120)
+endif()
 # The study layer's suite (sweep files, run directories, collect, Slurm scripts).
 if(TARGET coop_study)
   coop_add_test_suite(study_tests test_study_ coop_study)

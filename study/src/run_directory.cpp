@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -242,7 +243,8 @@ Sweep deepCopy(const Sweep& sweep) {
 
 }  // namespace
 
-RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard) {
+RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard,
+                       io::ProgressMode progress_mode) {
   const auto wall_start = Clock::now();
   RunStatistics stats;
   const RunDirectory run_directory = openRunDirectory(directory);
@@ -266,6 +268,11 @@ RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard)
   std::mutex mutex;
   std::exception_ptr error;
   const std::string sweep_name = fs::path(sweep.path).filename().string();
+  std::size_t finished = 0;  // guarded by mutex
+  std::unique_ptr<io::ProgressReporter> progress;
+  if (!todo.empty())
+    progress = std::make_unique<io::ProgressReporter>("coop sweep run", double(todo.size()), "runs",
+                                                      progress_mode);
 
   const auto worker = [&] {
     RunStatistics mine;
@@ -338,6 +345,8 @@ RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard)
         mine.write_seconds += secondsSince(t);
         ++mine.ran;
         if (success) ++mine.succeeded;
+        std::lock_guard<std::mutex> lock(mutex);
+        progress->update(double(++finished));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
@@ -359,6 +368,7 @@ RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard)
   worker();
   for (std::thread& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+  if (progress) progress->finish();
   stats.wall_seconds = secondsSince(wall_start);
   return stats;
 }

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "coop/io/progress.hpp"
 #include "coop/study/sweep.hpp"
 
 namespace coop::study {
@@ -68,7 +69,9 @@ struct RunStatistics {
 };
 
 /// `coop sweep run`: executes the shard's unfinished runs with `jobs` worker threads.
-RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard);
+/// @param progress how the count of finished runs is shown on stderr (io::ProgressReporter)
+RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard,
+                       io::ProgressMode progress = io::ProgressMode::Quiet);
 
 /// The path of run `index`'s folder below DIR/runs.
 std::string runFolder(const std::string& directory, std::size_t index);
