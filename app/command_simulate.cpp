@@ -61,7 +61,7 @@ void runSimulateCommand(const SimulateOptions& o) {
   // The files of a set; the previous set in --out is replaced as a whole (coop/io/safe_write.hpp).
   const std::string csv = "trajectory.csv", summary_file = "summary.json";
   std::vector<std::string> owned{csv, summary_file};
-  for (const sim::FigureSpec& f : sim::paperFigures()) owned.push_back(f.file);
+  for (const std::string& f : sim::allFigureFiles()) owned.push_back(f);
   const io::InterruptGuard interrupts;  // SIGINT/SIGTERM: stop, keep what is complete
   std::unique_ptr<io::OutputSet> output;
   try {

@@ -106,3 +106,62 @@ TEST_CASE("simulate output: columns, determinism, incomplete marker", "[control]
   CHECK(summaryJson(s, stopped, description, {}, "")["complete"] == false);
   CHECK_FALSE(fs::exists(dir / "trajectory.csv.tmp"));
 }
+
+TEST_CASE("simulate output: a waypoint task gets the task figures in {C}, axes as selected",
+          "[control][output]") {
+  ClosedLoopScenario s =
+      loadClosedLoopScenario(sourceRoot() + "/fixtures/tasks/floor_press_2arms.yaml");
+  REQUIRE(s.task_type == TaskType::Waypoints);
+  CHECK(&figuresFor(s) == &taskFigures());
+  RunOptions o;
+  o.duration = 3.0;  // the approach (position control) and the press (force on ^C y)
+  o.noise = false;
+  auto draw = [&](const ClosedLoopScenario& scenario, const std::string& name) {
+    auto plant = makePlant(PlantKind::Reduced, scenario.model, scenario.simulation.reduced,
+                           scenario.simulation.reference);
+    const RunResult r = runClosedLoop(scenario, *plant, o);
+    REQUIRE(r.complete);
+    const fs::path dir = freshDirectory(name);
+    writeTrajectoryCsv((dir / "trajectory.csv").string(), scenario, r, RunDescription{name});
+    std::vector<std::string> files;
+    try {
+      files = writeFigures(dir.string(), "trajectory.csv", scenario, r);
+    } catch (const std::exception& e) {
+      WARN("no figures (gnuplot?): " << e.what());
+      return fs::path();
+    }
+    REQUIRE(files.size() == taskFigures().size());
+    for (std::size_t k = 0; k < files.size(); ++k) CHECK(files[k] == taskFigures()[k].file);
+    return dir;
+  };
+  // gnuplot's SVG keeps each curve's key text (enhanced text without ^ and _) in a <title>.
+  const fs::path dir = draw(s, "waypoints");
+  if (dir.empty()) return;
+  const std::string force = slurp(dir / "task_force_C.svg");
+  CHECK(force.find("<title>htd (y)</title>") != std::string::npos);  // the force axis
+  CHECK(force.find("<title>htd (x)</title>") == std::string::npos);  // position axes: no h_t^d
+  CHECK(force.find("<title>htd (z)</title>") == std::string::npos);
+  for (const char* c : {"<title>he (x)</title>", "<title>he (y)</title>", "<title>he (z)</title>"})
+    CHECK(force.find(c) != std::string::npos);  // the contact force on every axis
+  const std::string error = slurp(dir / "task_force_error_C.svg");
+  CHECK(error.find("<title>y</title>") != std::string::npos);
+  CHECK(error.find("<title>x</title>") == std::string::npos);
+  // ^C y is a position axis during the approach, x and z throughout.
+  const std::string position = slurp(dir / "task_position_error_C.svg");
+  for (const char* c : {"<title>x</title>", "<title>y</title>", "<title>z</title>"})
+    CHECK(position.find(c) != std::string::npos);
+  CHECK(position.find("no position axis") == std::string::npos);
+  CHECK(slurp(dir / "task_path_C.svg").find("<title>tool path</title>") != std::string::npos);
+
+  // Without any force axis the force-error figure says so instead of drawing nothing.
+  ClosedLoopScenario free = s;
+  free.controller.hic.force_axis = {};
+  for (control::WaypointSegment& segment : free.waypoints.segments) {
+    segment.force_axes = {};
+    segment.wrench.setZero();
+  }
+  const fs::path free_dir = draw(free, "waypoints_free");
+  const std::string free_error = slurp(free_dir / "task_force_error_C.svg");
+  CHECK(free_error.find("no force axis in this run") != std::string::npos);
+  CHECK(slurp(free_dir / "task_force_C.svg").find("htd (y)") == std::string::npos);
+}

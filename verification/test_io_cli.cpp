@@ -380,6 +380,15 @@ TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit
             "column tool_q where the manifest has tool_x");
     std::ofstream(golden + "/two_arms.csv") << csv.substr(0, csv.size() - 20);
     refused(runCoop({"golden", "check", golden}), golden + "/two_arms.csv", "truncated");
+    // Each guard alone: a last row without its line end, and a short row inside the file.
+    std::ofstream(golden + "/two_arms.csv") << csv.substr(0, csv.size() - 1);
+    refused(runCoop({"golden", "check", golden}), golden + "/two_arms.csv",
+            "truncated: the last row has no line end");
+    std::string short_row = csv;
+    const std::size_t second_row = short_row.find('\n', short_row.find("t,tool_x")) + 1;
+    short_row.erase(second_row, short_row.find(',', second_row) + 1 - second_row);
+    std::ofstream(golden + "/two_arms.csv") << short_row;
+    refused(runCoop({"golden", "check", golden}), golden + "/two_arms.csv", "(truncated row?)");
   }
   // A refused update or record leaves every file as it was.
   std::ofstream(golden + "/two_arms.csv") << csv;

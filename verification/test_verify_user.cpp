@@ -3,6 +3,7 @@
 // under test (the reduced-model code evaluated with a perturbed model, the independent solvers
 // with the scenario's) fail where they compare against an independent solver; SHA-256 against
 // the FIPS 180-4 vectors.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <iostream>
 #include <memory>
@@ -75,6 +76,38 @@ TEST_CASE("verify: the model checks pass on a user's 2-arm system", "[verify][us
   CHECK(theorem1.not_applicable);
   CHECK(theorem1.passed);
   CHECK_THAT(theorem1.notes.front(), Catch::Matchers::Contains("not a regulation"));
+}
+
+TEST_CASE("verify: the checks follow the scenario's task (Theorem 1, acceptance, rows)",
+          "[verify][user]") {
+  // A waypoint task in position control is a regulation: Theorem 1 runs on its system.
+  const UserSystem regulation = loadUserSystem(fixturePath("verify/regulation_2arms.yaml"));
+  const CheckResult theorem1 = checkTheorem1Regulation(userContext(regulation));
+  show(theorem1);
+  CHECK_FALSE(theorem1.not_applicable);
+  CHECK(theorem1.samples > 0);
+  CHECK(theorem1.passed);
+  // A waypoint task with a force axis is hybrid force/position control: not applicable.
+  const UserSystem press = loadUserSystem(fixturePath("tasks/floor_press_2arms.yaml"));
+  const CheckResult not_applicable = checkTheorem1Regulation(userContext(press));
+  CHECK(not_applicable.not_applicable);
+  CHECK_THAT(not_applicable.notes.front(), Catch::Matchers::Contains("selects a force axis"));
+
+  // The acceptance claims are the waypoint task's (as `coop simulate` judges them), and the
+  // rows describe its task, not a raster.
+  const CheckResult acceptance = checkPaperClaims(userContext(press));
+  show(acceptance);
+  CHECK(acceptance.name == "acceptance");
+  CHECK(acceptance.passed);
+  std::vector<std::string> rows;
+  for (const ResultRow& row : acceptance.rows) rows.push_back(row.quantity);
+  for (const char* claim : {"position_settling_time", "force_error_after_switch", "path_error",
+                            "max ^C position error on the position axes"})
+    CHECK(std::find(rows.begin(), rows.end(), claim) != rows.end());
+  for (const char* raster : {"y_settling_time", "path_z_step", "raster extents ^C x, z"})
+    CHECK(std::find(rows.begin(), rows.end(), raster) == rows.end());
+  // Its figures are the task figures in {C}, not the paper's Fig. 7-14 (when gnuplot draws).
+  for (const Figure& f : acceptance.figures) CHECK(f.id.rfind("fig", 0) != 0);
 }
 
 TEST_CASE("verify: a wrong model under test fails the comparisons with independent solvers",

@@ -183,15 +183,42 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
 
 const std::vector<FigureSpec>& paperFigures() {
   static const std::vector<FigureSpec> f = {
-      {7, "figure07.svg", "Position regulation in the Y direction (zoomed)"},
-      {8, "figure08.svg", "Position regulation error in the Y direction"},
-      {9, "figure09.svg", "Force tracking in the X direction"},
-      {10, "figure10.svg", "Force tracking error in the X direction"},
-      {11, "figure11.svg", "Force tracking in the Z direction"},
-      {12, "figure12.svg", "Force tracking error in the Z direction"},
-      {13, "figure13.svg", "Resulting movement in the X and Z directions"},
-      {14, "figure14.svg", "Resulting movement in the X-Z plane"}};
+      {7, "fig7", "figure07.svg", "Position regulation in the Y direction (zoomed)"},
+      {8, "fig8", "figure08.svg", "Position regulation error in the Y direction"},
+      {9, "fig9", "figure09.svg", "Force tracking in the X direction"},
+      {10, "fig10", "figure10.svg", "Force tracking error in the X direction"},
+      {11, "fig11", "figure11.svg", "Force tracking in the Z direction"},
+      {12, "fig12", "figure12.svg", "Force tracking error in the Z direction"},
+      {13, "fig13", "figure13.svg", "Resulting movement in the X and Z directions"},
+      {14, "fig14", "figure14.svg", "Resulting movement in the X-Z plane"}};
   return f;
+}
+
+const std::vector<FigureSpec>& taskFigures() {
+  static const std::vector<FigureSpec> f = {
+      {0, "position_C", "task_position_C.svg",
+       "Tool position in {C} and its reference on the position axes"},
+      {0, "position_error_C", "task_position_error_C.svg",
+       "Position error in {C} on the position axes"},
+      {0, "force_C", "task_force_C.svg",
+       "Tool force h_e in {C} and its reference on the force axes"},
+      {0, "force_error_C", "task_force_error_C.svg",
+       "Force error h_e - h_t^d in {C} on the force axes"},
+      {0, "path_C", "task_path_C.svg", "Tool path in the surface plane (^C x, ^C z)"},
+      {0, "orientation_error_C", "task_orientation_error_C.svg",
+       "Tool orientation error e(q_t, q_t^d) in {C}"}};
+  return f;
+}
+
+const std::vector<FigureSpec>& figuresFor(const ClosedLoopScenario& scenario) {
+  return scenario.task_type == TaskType::Raster ? paperFigures() : taskFigures();
+}
+
+std::vector<std::string> allFigureFiles() {
+  std::vector<std::string> files;
+  for (const auto* set : {&paperFigures(), &taskFigures()})
+    for (const FigureSpec& f : *set) files.push_back(f.file);
+  return files;
 }
 
 namespace {
@@ -254,6 +281,98 @@ std::string plotCommands(int number, const std::string& csv, const ClosedLoopSce
   return p.str();
 }
 
+/// Which translational axes of {C} the run ever controlled in force (bits of force_axes) and
+/// ever in position: a task figure draws an axis only where it has something to show.
+struct AxesUsed {
+  bool force[3] = {false, false, false};
+  bool position[3] = {false, false, false};
+};
+
+AxesUsed axesUsed(const RunResult& r) {
+  AxesUsed used;
+  for (const TrajectorySample& s : r.samples)
+    for (int j = 0; j < 3; ++j) {
+      const bool force = (s.force_axes >> j) & 1;
+      used.force[j] = used.force[j] || force;
+      used.position[j] = used.position[j] || !force;
+    }
+  return used;
+}
+
+/// gnuplot expression: column `value` where axis j's selection bit equals `force`, else
+/// undefined (1/0: gnuplot leaves the point out and breaks the line).
+std::string masked(const std::string& value, int j, bool force) {
+  return "((int(" + col("force_axes") + ") & " + std::to_string(1 << j) + ") " +
+         (force ? "!=" : "==") + " 0 ? " + value + " : 1/0)";
+}
+
+/// The plot command of one task figure (data file `csv`), or a labelled empty plot when no
+/// axis of the run applies.
+std::string taskPlotCommands(const std::string& id, const std::string& csv, const AxesUsed& used) {
+  static const char* axis[3] = {"x", "y", "z"};
+  const std::string data = "'" + csv + "'";
+  std::vector<std::string> curves;
+  std::ostringstream p;
+  p << "set xlabel 't [s]'\nset key outside bottom center horizontal\n";
+  const auto name = [](const char* prefix, int j, const char* suffix) {
+    return std::string(prefix) + axis[j] + suffix;
+  };
+  if (id == "position_C" || id == "position_error_C") {
+    p << "set ylabel '" << (id == "position_C" ? "^C position [m]" : "p_t - p_t^d [m]") << "'\n";
+    for (int j = 0; j < 3; ++j) {
+      if (!used.position[j]) continue;
+      if (id == "position_C") {
+        curves.push_back(data + " using 1:(" + col(name("tool_", j, "_C").c_str()) +
+                         ") with lines lw 2 title '^C " + axis[j] + "_t'");
+        curves.push_back(data + " using 1:" + masked(col(name("ref_", j, "_C").c_str()), j, false) +
+                         " with lines dt 2 lw 2 title '^C " + axis[j] + "_t^d'");
+      } else {
+        curves.push_back(data + " using 1:" + masked(col(name("err_", j, "_C").c_str()), j, false) +
+                         " with lines lw 1.5 title '" + axis[j] + "'");
+      }
+    }
+  } else if (id == "force_C" || id == "force_error_C") {
+    p << "set ylabel '" << (id == "force_C" ? "force in {C} [N]" : "h_e - h_t^d [N]") << "'\n";
+    for (int j = 0; j < 3; ++j) {
+      const std::string f = col(name("tool_f", j, "_C").c_str());
+      const std::string r = col(name("ref_f", j, "_C").c_str());
+      if (id == "force_C") {  // the contact force on every axis, the reference where it is one
+        curves.push_back(data + " using 1:(" + f + ") with lines lw 1.5 title 'h_e (" + axis[j] +
+                         ")'");
+        if (used.force[j])
+          curves.push_back(data + " using 1:" + masked(r, j, true) +
+                           " with lines dt 2 lw 2 title 'h_t^d (" + axis[j] + ")'");
+      } else if (used.force[j]) {
+        curves.push_back(data + " using 1:" + masked(f + " - " + r, j, true) +
+                         " with lines lw 1.5 title '" + axis[j] + "'");
+      }
+    }
+  } else if (id == "path_C") {
+    p << "set xlabel '^C x [m]'\nset ylabel '^C z [m]'\nset size ratio -1\n";
+    curves.push_back(data + " using (" + col("tool_x_C") + "):(" + col("tool_z_C") +
+                     ") with lines lw 2 title 'tool path'");
+    curves.push_back(data + " using (" + col("ref_x_C") + "):(" + col("ref_z_C") +
+                     ") with lines dt 2 lw 1 title 'reference'");
+  } else if (id == "orientation_error_C") {
+    p << "set ylabel 'e(q_t, q_t^d) [rad]'\n";
+    for (int j = 0; j < 3; ++j)
+      curves.push_back(data + " using 1:(" + col(name("tool_e", j, "").c_str()) +
+                       ") with lines lw 1.5 title 'e_" + axis[j] + "'");
+  } else {
+    throw std::logic_error("no task figure " + id);
+  }
+  if (curves.empty()) {  // e.g. no force axis in the whole run
+    p << "unset key\nset label 1 'no " << (id.rfind("force", 0) == 0 ? "force" : "position")
+      << " axis in this run' at graph 0.5, graph 0.5 center\nset xrange [0:1]\nset yrange "
+         "[0:1]\nplot 1/0 notitle\n";
+    return p.str();
+  }
+  p << "plot ";
+  for (std::size_t k = 0; k < curves.size(); ++k) p << (k ? ", " : "") << curves[k];
+  p << "\n";
+  return p.str();
+}
+
 }  // namespace
 
 std::vector<std::string> writeFigures(const std::string& directory, const std::string& csv_file,
@@ -267,12 +386,18 @@ std::vector<std::string> writeFigures(const std::string& directory, const std::s
   // gnuplot runs in `directory` and the script names only the fixed file names below: no
   // path (user text) reaches gnuplot's parser or a shell.
   std::vector<std::string> written;
-  for (const FigureSpec& f : paperFigures()) {
+  const AxesUsed used = axesUsed(r);
+  for (const FigureSpec& f : figuresFor(scenario)) {
     script << "reset\nset datafile separator ','\nset grid\n"
            << "set terminal svg size 900,540 font 'sans,13' background '#ffffff'\n"
-           << "set output '" << f.file << ".tmp'\n"
-           << "set title \"Figure " << f.number << ". " << f.caption << suffix << "\"\n"
-           << plotCommands(f.number, csv_file, scenario) << "unset output\n";
+           << "set output '" << f.file << ".tmp'\n";
+    if (f.number > 0)
+      script << "set title \"Figure " << f.number << ". " << f.caption << suffix << "\"\n"
+             << plotCommands(f.number, csv_file, scenario);
+    else
+      script << "set title \"" << f.caption << suffix << "\"\n"
+             << taskPlotCommands(f.id, csv_file, used);
+    script << "unset output\n";
     written.push_back((fs::path(directory) / f.file).string());
   }
   io::ProcessOptions gnuplot;

@@ -81,11 +81,24 @@ std::string seconds(double t) {
   return s.str();
 }
 
-/// The SVGs of Fig. 7-14 that `coop simulate` writes for `result` (sim::writeFigures), as
-/// pre-rendered report figures. A gnuplot failure becomes a note, not a failed check.
-void addPaperFigures(CheckResult& r, const sim::ClosedLoopScenario& scenario,
-                     const std::string& scenario_path, const sim::RunResult& result,
-                     const std::string& id_suffix) {
+/// The rows that describe what the run did along its task: the legs between switch events and,
+/// for the raster, its extents in {C}; for the other tasks the largest position error.
+void addTaskRows(CheckResult& r, const sim::ClosedLoopScenario& scenario,
+                 const sim::RunMetrics& m) {
+  r.addRow("legs (between switch events)", std::to_string(m.legs.size()));
+  if (scenario.task_type == sim::TaskType::Raster)
+    r.addRow("raster extents ^C x, z", "x in [" + sci(m.x_min) + ", " + sci(m.x_max) + "], z in [" +
+                                           sci(m.z_min) + ", " + sci(m.z_max) + "] m");
+  else
+    r.addRow("max ^C position error on the position axes", sci(m.max_path_error) + " m");
+}
+
+/// The SVGs that `coop simulate` writes for `result` (sim::writeFigures: Fig. 7-14 for the
+/// raster, the task figures in {C} otherwise), as pre-rendered report figures. A gnuplot failure
+/// becomes a note, not a failed check.
+void addRunFigures(CheckResult& r, const sim::ClosedLoopScenario& scenario,
+                   const std::string& scenario_path, const sim::RunResult& result,
+                   const std::string& id_suffix) {
   char pattern[] = "/tmp/coop-verify-fig-XXXXXX";
   const char* tmp = mkdtemp(pattern);
   if (tmp == nullptr) throw std::runtime_error("cannot create a temporary directory in /tmp");
@@ -94,14 +107,16 @@ void addPaperFigures(CheckResult& r, const sim::ClosedLoopScenario& scenario,
     sim::writeTrajectoryCsv((dir / "trajectory.csv").string(), scenario, result,
                             sim::RunDescription{scenario_path});
     sim::writeFigures(dir.string(), "trajectory.csv", scenario, result);
-    for (const sim::FigureSpec& spec : sim::paperFigures()) {
+    for (const sim::FigureSpec& spec : sim::figuresFor(scenario)) {
       std::ifstream in(dir / spec.file, std::ios::binary);
       std::ostringstream text;
       text << in.rdbuf();
       Figure figure;
-      figure.id = "fig" + std::to_string(spec.number) + id_suffix;
-      figure.title = "Fig. " + std::to_string(spec.number) + ": " + spec.caption;
-      figure.caption = "Fig. " + std::to_string(spec.number) + " of the paper: " + spec.caption +
+      const std::string paper =
+          spec.number > 0 ? "Fig. " + std::to_string(spec.number) : std::string();
+      figure.id = spec.id + id_suffix;
+      figure.title = paper.empty() ? spec.caption : paper + ": " + spec.caption;
+      figure.caption = (paper.empty() ? spec.caption : paper + " of the paper: " + spec.caption) +
                        " (" + sim::plantName(result.plant) + " plant, noise " +
                        (result.noise ? "on" : "off") + ", as `coop simulate` draws it).";
       figure.svg = text.str();
@@ -109,7 +124,7 @@ void addPaperFigures(CheckResult& r, const sim::ClosedLoopScenario& scenario,
       r.figures.push_back(std::move(figure));
     }
   } catch (const std::exception& e) {
-    r.notes.push_back(std::string("Fig. 7-14 not drawn: ") + e.what());
+    r.notes.push_back(std::string("figures not drawn: ") + e.what());
   }
   std::error_code ec;
   fs::remove_all(dir, ec);
@@ -241,12 +256,10 @@ CheckResult checkPaperClaimsOn(const sim::ClosedLoopScenario& scenario, double d
   if (!run.result.complete) r.notes.push_back("run incomplete: " + run.result.failure);
   const sim::RunMetrics& m = run.result.metrics;
   r.addRow("simulated time", seconds(duration) + (quick ? " (quick)" : ""));
-  r.addRow("legs (switches of the force reference)", std::to_string(m.legs.size()));
-  r.addRow("raster extents ^C x, z", "x in [" + sci(m.x_min) + ", " + sci(m.x_max) + "], z in [" +
-                                         sci(m.z_min) + ", " + sci(m.z_max) + "] m");
+  addTaskRows(r, scenario, m);
   r.addRow("max internal wrench commanded (Eq. 23)", sci(m.max_internal_commanded));
   r.addRow("wall time", seconds(run.result.wall_seconds));
-  addPaperFigures(r, scenario, "(the checked scenario)", run.result, "");
+  addRunFigures(r, scenario, "(the checked scenario)", run.result, "");
   r.judge();
   return r;
 }
@@ -268,22 +281,25 @@ CheckResult checkClosedLoopNoise(const CheckContext& context) {
   r.compared = "the reduced plant's closed loop on " + checked.label +
                " with the sensor noise and object disturbance of the scenario (seed " +
                std::to_string(scenario.noise.seed) + ") against the task's references";
-  r.metric = "RMS of the tool's Y error after the plunge [m] (reported, not judged)";
-  r.unit = "m (RMS Y error, not judged)";
+  const bool raster = scenario.task_type == sim::TaskType::Raster;
+  r.metric = raster ? "RMS of the tool's Y error after the plunge [m] (reported, not judged)"
+                    : "max ^C position error of the tool on the position axes [m] (reported, "
+                      "not judged)";
+  r.unit = raster ? "m (RMS Y error, not judged)" : "m (max position error, not judged)";
   r.tolerance = std::numeric_limits<double>::infinity();
-  r.worst_error = m.rms_y_error;
+  r.worst_error = raster ? m.rms_y_error : m.max_path_error;
   r.samples = m.control_steps;
   r.addRow("simulated time", seconds(duration) + (context.quick ? " (quick)" : ""));
-  r.addRow("RMS Y error after the plunge",
-           sci(m.rms_y_error) + " m (depth target " + sci(scenario.task.depth) + " m)");
-  r.addRow("RMS force error X / Z (judged windows)",
-           sci(m.rms_force_error_x) + " / " + sci(m.rms_force_error_z) +
-               " N (|F| = " + sci(scenario.task.force) + " N)");
+  if (raster) {
+    r.addRow("RMS Y error after the plunge",
+             sci(m.rms_y_error) + " m (depth target " + sci(scenario.task.depth) + " m)");
+    r.addRow("RMS force error X / Z (judged windows)",
+             sci(m.rms_force_error_x) + " / " + sci(m.rms_force_error_z) +
+                 " N (|F| = " + sci(scenario.task.force) + " N)");
+  }
   r.addRow("RMS orientation error", sci(m.rms_orientation_error) + " rad");
-  r.addRow("raster extents ^C x, z", "x in [" + sci(m.x_min) + ", " + sci(m.x_max) + "], z in [" +
-                                         sci(m.z_min) + ", " + sci(m.z_max) + "] m");
-  r.addRow("legs (switches of the force reference)", std::to_string(m.legs.size()));
-  if (m.rms_y_error > scenario.task.depth)
+  addTaskRows(r, scenario, m);
+  if (raster && m.rms_y_error > scenario.task.depth)
     r.notes.push_back(
         "Finding: with the specified noise powers the sensor noise drives the Y axis to an RMS "
         "error of " +
@@ -291,9 +307,9 @@ CheckResult checkClosedLoopNoise(const CheckContext& context) {
         " m depth: the tool leaves the material and the raster breaks up (see Fig. 13-14 "
         "below). The paper's claims are judged with noise off (paper_claims).");
   if (!run.result.complete) r.notes.push_back("run incomplete: " + run.result.failure);
-  addPaperFigures(r, scenario, checked.path, run.result, "-noise");
+  addRunFigures(r, scenario, checked.path, run.result, "-noise");
   r.judge();
-  r.passed = run.result.complete && std::isfinite(m.rms_y_error);
+  r.passed = run.result.complete && std::isfinite(r.worst_error);
   return r;
 }
 

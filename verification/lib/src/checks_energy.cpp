@@ -533,12 +533,34 @@ Eigen::Matrix<double, 12, 12> linearizedDynamics(const CooperativeModel& model,
 
 }  // namespace
 
+/// Why Theorem 1 does not apply to the scenario's task, or "" when it does: Theorem 1 is the
+/// free-motion regulation of the object impedance to a constant x_o^d, so it applies to a task
+/// that never selects a force axis (a waypoint task in position control, whose last segment's
+/// end is held); a raster or a task with force axes is hybrid force/position tracking.
+std::string theorem1NotApplicable(const sim::ClosedLoopScenario& scenario) {
+  if (scenario.task_type == sim::TaskType::Raster)
+    return "the scenario's task is the force-controlled raster (a tracking task), not a "
+           "regulation to a constant x_o^d";
+  if (scenario.task_type != sim::TaskType::Waypoints)
+    return std::string("the scenario's task (") + sim::taskTypeName(scenario.task_type) +
+           ") is not a waypoint task in position control";
+  bool force = false;
+  for (bool axis : scenario.controller.hic.force_axis) force = force || axis;
+  for (const control::WaypointSegment& segment : scenario.waypoints.segments)
+    if (segment.sets_force_axes)
+      for (bool axis : segment.force_axes) force = force || axis;
+  if (force)
+    return "the scenario's task selects a force axis (hybrid force/position control), not the "
+           "free-motion regulation of Theorem 1";
+  return "";
+}
+
 CheckResult checkTheorem1Regulation(const CheckContext& context) {
-  if (context.system)
-    return detail::notApplicable(
-        "theorem1_regulation", "Theorem 1: regulation",
-        "the scenario's task is the force-controlled raster (a tracking task), not a "
-        "regulation to a constant x_o^d");
+  if (context.system) {
+    const std::string reason = theorem1NotApplicable(context.system->scenario);
+    if (!reason.empty())
+      return detail::notApplicable("theorem1_regulation", "Theorem 1: regulation", reason);
+  }
   CheckResult r;
   r.name = "theorem1_regulation";
   r.title =
