@@ -5,7 +5,10 @@
 // the FIPS 180-4 vectors.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "coop/io/sha256.hpp"
@@ -87,6 +90,20 @@ TEST_CASE("verify: the checks follow the scenario's task (Theorem 1, acceptance,
   CHECK_FALSE(theorem1.not_applicable);
   CHECK(theorem1.samples > 0);
   CHECK(theorem1.passed);
+  // The states are drawn over the task's workspace: the bounding box of its reference path.
+  CHECK(regulation.position_spread == Approx(0.1));  // a 0.1 m lift: the floor of 0.1 m
+  {
+    std::ifstream in(fixturePath("verify/regulation_2arms.yaml"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string lift = "position: [0, -1.1, 0]";
+    REQUIRE(text.find(lift) != std::string::npos);
+    text.replace(text.find(lift), lift.size(), "position: [0.8, -1.1, 0.3]");
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "coop_verify_user_wide.yaml").string();
+    std::ofstream(path) << text;
+    CHECK(loadUserSystem(path).position_spread == Approx(0.4).epsilon(1e-9));  // 0.8 m / 2
+    std::filesystem::remove(path);
+  }
   // A waypoint task with a force axis is hybrid force/position control: not applicable.
   const UserSystem press = loadUserSystem(fixturePath("tasks/floor_press_2arms.yaml"));
   const CheckResult not_applicable = checkTheorem1Regulation(userContext(press));

@@ -3,15 +3,53 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "check_util.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/io/sha256.hpp"
+#include "coop/model/spatial.hpp"
 #include "coop/sim/scenario_sections.hpp"
 #include "reference_systems.hpp"
 #include "systems.hpp"
 
 namespace coop::verification {
+
+namespace {
+
+/// The largest extent of the task's tool path in {C} [m]. Raster: max(|x_max - x_min|, z_step,
+/// depth). Other tasks: the bounding box of the supervisor's position reference over the run,
+/// sampled at 1000 instants with the tool following the reference exactly (so that a task that
+/// reacts to the tool's position advances as it would).
+double taskExtent(const sim::ClosedLoopScenario& scenario) {
+  if (scenario.task_type == sim::TaskType::Raster) {
+    const control::RasterTaskParameters& task = scenario.task;
+    return std::max(
+        {std::abs(task.x_max - task.x_min), std::abs(task.z_step), std::abs(task.depth)});
+  }
+  const Pose& x_WC = scenario.controller.constraint_frame;
+  const Pose tool_W =
+      composePose(scenario.simulation.initial_state.pose, scenario.model.object.tool);
+  Motion tool_C;
+  tool_C.pose.p = control::pointInFrame(x_WC, tool_W.p);
+  tool_C.pose.q = x_WC.q.conjugate() * tool_W.q;
+  const double t0 = scenario.simulation.start_time, duration = scenario.simulation.duration;
+  const std::unique_ptr<control::TaskSupervisor> task =
+      sim::makeTaskSupervisor(scenario, t0, tool_C.pose);
+  Vec3 low = tool_C.pose.p, high = low;
+  constexpr int samples = 1000;
+  for (int k = 0; k <= samples; ++k) {
+    task->update(t0 + duration * k / samples, tool_C);
+    const control::ToolReference& reference = task->reference();
+    tool_C.pose = reference.pose;
+    tool_C.twist = reference.twist;
+    low = low.cwiseMin(reference.pose.p);
+    high = high.cwiseMax(reference.pose.p);
+  }
+  return (high - low).maxCoeff();
+}
+
+}  // namespace
 
 UserSystem loadUserSystem(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw io::InputError(path, "", "is not a file");
@@ -21,10 +59,7 @@ UserSystem loadUserSystem(const std::string& path) {
   s.sha256 = io::sha256OfFile(path);
   s.scenario = sim::loadClosedLoopScenario(path);
   s.model_under_test = s.scenario.model;
-  const control::RasterTaskParameters& task = s.scenario.task;
-  const double extent =
-      std::max({std::abs(task.x_max - task.x_min), std::abs(task.z_step), std::abs(task.depth)});
-  s.position_spread = std::max(0.5 * extent, 0.1);
+  s.position_spread = std::max(0.5 * taskExtent(s.scenario), 0.1);
   s.speed = 2.0 * s.position_spread;
   s.angular_speed = 0.5;
   return s;

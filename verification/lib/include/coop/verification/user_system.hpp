@@ -21,7 +21,8 @@ struct UserSystem {
   /// show that the comparisons catch a wrong model.
   CooperativeModel model_under_test;
   /// Half-width of the positions drawn around the scenario's start [m]: half the task's
-  /// workspace extent, at least 0.1 m.
+  /// workspace extent (raster: its x range, z step and depth; other tasks: the bounding box of
+  /// the task's position reference in {C} over the run), at least 0.1 m.
   double position_spread = 0.1;
   /// Magnitude of the drawn velocities [m/s] (the workspace crossed in about a second) and
   /// angular velocities [rad/s].
