@@ -92,6 +92,7 @@ TEST_CASE("verify: the checks follow the scenario's task (Theorem 1, acceptance,
   CHECK(theorem1.passed);
   // The states are drawn over the task's workspace: the bounding box of its reference path.
   CHECK(regulation.position_spread == Approx(0.1));  // a 0.1 m lift: the floor of 0.1 m
+  CHECK(regulation.wrench_scale == Approx(4.0 * 9.81));  // no force reference: the weight
   {
     std::ifstream in(fixturePath("verify/regulation_2arms.yaml"));
     std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -109,6 +110,7 @@ TEST_CASE("verify: the checks follow the scenario's task (Theorem 1, acceptance,
   const CheckResult not_applicable = checkTheorem1Regulation(userContext(press));
   CHECK(not_applicable.not_applicable);
   CHECK_THAT(not_applicable.notes.front(), Catch::Matchers::Contains("selects a force axis"));
+  CHECK(press.wrench_scale == Approx(5.0 * 9.81));  // the weight is above the 10 N press
 
   // The acceptance claims are the waypoint task's (as `coop simulate` judges them), and the
   // rows describe its task, not a raster.

@@ -28,6 +28,9 @@ struct UserSystem {
   /// angular velocities [rad/s].
   double speed = 0.1;
   double angular_speed = 0.5;
+  /// Magnitude of the drawn arm and tool wrenches [N, N m]: the largest of the task's force
+  /// reference, the object's weight and 1 (disturbances: a tenth of it).
+  double wrench_scale = 20.0;
 };
 
 /// Loads a closed-loop scenario as a user system. Throws coop::io::InputError naming the file
