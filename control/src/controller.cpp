@@ -73,7 +73,8 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
 }
 
 // Eq. 22 (object model, Eq. 5-6 with the J_e that holds). Force and torque formed as halves
-// and written once: a 6-wide read of halves just stored stalls (see coop::Mat3Accumulator).
+// and written once: a 6-wide read of halves just stored stalls (docs/performance.md, "store
+// forwarding").
 Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
                            const Mat3& R_WO, const Vec6& object_acceleration, const Vec6& h_e) {
   const Vec3 w = state.twist.tail<3>();

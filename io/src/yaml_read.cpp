@@ -12,18 +12,12 @@
 #include <sstream>
 
 #include "coop/io/sha256.hpp"
+#include "coop/io/text.hpp"
 #include "coop/model/cooperative.hpp"
 
 namespace coop::io {
 
 namespace {
-
-std::string formatNumber(double x) {
-  std::ostringstream out;
-  out.precision(12);
-  out << x;
-  return out.str();
-}
 
 std::string quotedList(const std::vector<std::string>& names) {
   std::string list;

@@ -2,20 +2,13 @@
 
 #include <algorithm>
 #include <complex>
-#include <sstream>
 
 #include "coop/io/input_error.hpp"
+#include "coop/io/text.hpp"
 
 namespace coop::sim {
 
 namespace {
-
-std::string number(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x;
-  return s.str();
-}
 
 constexpr double kCsvBytesPerRow = 420.0;  // the written row, about 36 numbers of 12 digits
 
@@ -41,30 +34,33 @@ void checkRunSize(const ClosedLoopScenario& s, const RunOptions& run,
         std::to_string(s.model.numArms()) + " arms, above the limit of " + std::to_string(kMaxArms),
         false);
   if (!(duration <= kMaxDuration))
-    refuse("simulation.duration",
-           number(duration) + " s, above the limit of " + number(kMaxDuration) + " s");
+    refuse("simulation.duration", io::formatNumber(duration, 6) + " s, above the limit of " +
+                                      io::formatNumber(kMaxDuration, 6) + " s");
   if (!(s.controller.rate <= kMaxControlRate))
-    refuse("controller.rate", number(s.controller.rate) + " Hz, above the limit of " +
-                                  number(kMaxControlRate) + " Hz");
+    refuse("controller.rate", io::formatNumber(s.controller.rate, 6) + " Hz, above the limit of " +
+                                  io::formatNumber(kMaxControlRate, 6) + " Hz");
   const double steps = duration * s.controller.rate;
   if (!(steps <= kMaxControlSteps))
-    refuse("simulation.duration", number(steps) + " control steps (duration x controller.rate), " +
-                                      "above the limit of " + number(kMaxControlSteps));
+    refuse("simulation.duration",
+           io::formatNumber(steps, 6) + " control steps (duration x controller.rate), " +
+               "above the limit of " + io::formatNumber(kMaxControlSteps, 6));
   const double rows = duration * s.simulation.output_rate;
   if (!(rows <= kMaxOutputRows))
     refuse("simulation.output_rate",
-           number(rows) + " output rows (duration x output_rate), above the limit of " +
-               number(kMaxOutputRows));
+           io::formatNumber(rows, 6) +
+               " output rows (duration x output_rate), above the limit of " +
+               io::formatNumber(kMaxOutputRows, 6));
   const double memory = estimatedRunMemoryBytes(s, duration);
   if (!(memory <= kMaxRunMemoryBytes))
-    refuse("simulation.output_rate", "the run would keep about " + number(memory / 1e9) +
+    refuse("simulation.output_rate", "the run would keep about " +
+                                         io::formatNumber(memory / 1e9, 6) +
                                          " GB of output rows, above the limit of " +
-                                         number(kMaxRunMemoryBytes / 1e9) + " GB");
+                                         io::formatNumber(kMaxRunMemoryBytes / 1e9, 6) + " GB");
   const bool noise = run.noise && s.noise.enabled;
   if (noise && !(duration / s.noise.sample_time <= kMaxNoiseSamples))
-    refuse("noise.sample_time", number(duration / s.noise.sample_time) +
+    refuse("noise.sample_time", io::formatNumber(duration / s.noise.sample_time, 6) +
                                     " noise samples (duration / sample_time), above the limit of " +
-                                    number(kMaxNoiseSamples));
+                                    io::formatNumber(kMaxNoiseSamples, 6));
 }
 
 std::vector<std::string> impedanceStabilityWarnings(const ClosedLoopScenario& s,
@@ -81,10 +77,12 @@ std::vector<std::string> impedanceStabilityWarnings(const ClosedLoopScenario& s,
       growth = std::max(growth, std::abs(1.0 + lambda * T));
     if (growth > 1.0 + 1e-12)
       warnings.push_back(scenario_file + ": controller.hic (axis " + axes[j] +
-                         "): discretely unstable at the control rate " + number(s.controller.rate) +
-                         " Hz: |1 + lambda T| = " + number(growth) +
-                         " > 1 for a root lambda of M lambda^2 + D lambda + K (M " + number(m) +
-                         ", D " + number(d) + ", K " + number(k) + ", T " + number(T) + " s)");
+                         "): discretely unstable at the control rate " +
+                         io::formatNumber(s.controller.rate, 6) +
+                         " Hz: |1 + lambda T| = " + io::formatNumber(growth, 6) +
+                         " > 1 for a root lambda of M lambda^2 + D lambda + K (M " +
+                         io::formatNumber(m, 6) + ", D " + io::formatNumber(d, 6) + ", K " +
+                         io::formatNumber(k, 6) + ", T " + io::formatNumber(T, 6) + " s)");
   }
   return warnings;
 }

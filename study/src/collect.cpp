@@ -12,6 +12,7 @@
 
 #include "coop/io/input_error.hpp"
 #include "coop/io/sha256.hpp"
+#include "coop/io/text.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/study/run_directory.hpp"
 #include "coop/study/summary_path.hpp"
@@ -63,29 +64,6 @@ bool jsonNumber(const ordered_json* value, double& x) {
     return true;
   }
   return false;
-}
-
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 std::string fileSafe(const std::string& text) {
@@ -183,7 +161,7 @@ std::string svgPlot(const std::string& title, const std::string& xlabel, const s
     << "\" viewBox=\"0 0 " << W << " " << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
     << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">"
-    << htmlEscape(title) << "</text>\n"
+    << io::htmlEscape(title) << "</text>\n"
     << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right
     << "\" height=\"" << H - top - bottom << "\" fill=\"none\" stroke=\"#000\"/>\n";
   const auto fmt = [](double v) {
@@ -204,9 +182,9 @@ std::string svgPlot(const std::string& title, const std::string& xlabel, const s
       << "\" text-anchor=\"end\">" << fmt(t) << "</text>\n";
   }
   o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 18 << "\" text-anchor=\"middle\">"
-    << htmlEscape(xlabel) << (logx ? " (log)" : "") << "</text>\n"
+    << io::htmlEscape(xlabel) << (logx ? " (log)" : "") << "</text>\n"
     << "<text transform=\"translate(18," << (top + H - bottom) / 2
-    << ") rotate(-90)\" text-anchor=\"middle\">" << htmlEscape(ylabel) << (logy ? " (log)" : "")
+    << ") rotate(-90)\" text-anchor=\"middle\">" << io::htmlEscape(ylabel) << (logy ? " (log)" : "")
     << "</text>\n";
   double legend_y = top + 14;
   for (const Series& ser : series) {
@@ -225,7 +203,7 @@ std::string svgPlot(const std::string& title, const std::string& xlabel, const s
     if (!ser.label.empty()) {
       o << "<circle cx=\"" << W - right - 110 << "\" cy=\"" << legend_y - 4 << "\" r=\"4\" fill=\""
         << ser.color << "\"/><text x=\"" << W - right - 100 << "\" y=\"" << legend_y << "\">"
-        << htmlEscape(ser.label) << "</text>\n";
+        << io::htmlEscape(ser.label) << "</text>\n";
       legend_y += 16;
     }
   }
@@ -402,18 +380,18 @@ CollectSummary collectSweep(const std::string& directory) {
        << "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:"
           "collapse}td,th{border:1px solid #ccc;padding:2px "
           "8px;text-align:right}</style></head><body>\n"
-       << "<h1>Sweep report: " << htmlEscape(fs::path(sweep.path).filename().string())
+       << "<h1>Sweep report: " << io::htmlEscape(fs::path(sweep.path).filename().string())
        << "</h1>\n<ul>"
        << "<li>sweep sha256 <code>" << sweep.sha256 << "</code>, base scenario sha256 <code>"
        << sweep.base_sha256 << "</code></li><li>plant " << sim::plantName(sweep.plant)
-       << "</li><li>" << line << "</li><li>a run succeeds when: " << htmlEscape(success_rule)
+       << "</li><li>" << line << "</li><li>a run succeeds when: " << io::htmlEscape(success_rule)
        << "</li></ul>\n";
   const auto figure = [&](const std::string& name, const std::string& svg,
                           const std::string& caption) {
     sim::writeFileAtomically((figures / name).string(), svg);
     out.files.push_back("figures/" + name);
     md << "![" << caption << "](figures/" << name << ")\n\n";
-    html << "<figure>" << svg << "<figcaption>" << htmlEscape(caption)
+    html << "<figure>" << svg << "<figcaption>" << io::htmlEscape(caption)
          << "</figcaption></figure>\n";
   };
 
@@ -427,7 +405,7 @@ CollectSummary collectSweep(const std::string& directory) {
       if (row.status != "missing") points.push_back({x, row.success});
     }
     md << "## " << column << "\n\n";
-    html << "<h2>" << htmlEscape(column) << "</h2>\n";
+    html << "<h2>" << io::htmlEscape(column) << "</h2>\n";
     if (!numeric) {
       md << "(not numeric: see results.csv)\n\n";
       html << "<p>(not numeric: see results.csv)</p>\n";
@@ -438,13 +416,13 @@ CollectSummary collectSweep(const std::string& directory) {
     const std::string boundary = boundaryText(groups);
     md << "Success: " << boundary << ".\n\n| " << column
        << " | runs | succeeded | rate |\n|---|---|---|---|\n";
-    html << "<p>Success: " << htmlEscape(boundary) << ".</p>\n<table><tr><th>" << htmlEscape(column)
-         << "</th><th>runs</th><th>succeeded</th><th>rate</th></tr>\n";
+    html << "<p>Success: " << io::htmlEscape(boundary) << ".</p>\n<table><tr><th>"
+         << io::htmlEscape(column) << "</th><th>runs</th><th>succeeded</th><th>rate</th></tr>\n";
     Series rate{{}, "#1f77b4", true, ""};
     for (const Group& g : groups) {
       std::snprintf(line, sizeof line, "%.3f", g.rate());
       md << "| " << g.label << " | " << g.runs << " | " << g.succeeded << " | " << line << " |\n";
-      html << "<tr><td>" << htmlEscape(g.label) << "</td><td>" << g.runs << "</td><td>"
+      html << "<tr><td>" << io::htmlEscape(g.label) << "</td><td>" << g.runs << "</td><td>"
            << g.succeeded << "</td><td>" << line << "</td></tr>\n";
       rate.points.push_back({g.x, g.rate()});
     }

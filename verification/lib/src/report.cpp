@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "coop/io/process.hpp"
+#include "coop/io/text.hpp"
 #include "coop/sim/output.hpp"
 
 namespace coop::verification {
@@ -107,29 +108,6 @@ std::string mdEscape(const std::string& s) {
   return out;
 }
 
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string passText(const CheckResult& r) {
   const std::string v = r.verdict();
   if (v == "not_applicable") return "N/A";
@@ -171,7 +149,7 @@ std::string summaryReason(const CheckResult& r) {
 }
 
 std::string xmlEscape(const std::string& s) {
-  std::string out = htmlEscape(s);
+  std::string out = io::htmlEscape(s);
   std::string clean;
   for (const char c : out)  // XML 1.0 has no control characters but tab and newline
     if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') clean += c;
@@ -429,11 +407,11 @@ std::string htmlReport(const VerificationRun& run,
     << " of " << run.results.size() << " checks passed";
   if (!failed.empty()) {
     h << "; failed:";
-    for (const auto& f : failed) h << " <code>" << htmlEscape(f) << "</code>";
+    for (const auto& f : failed) h << " <code>" << io::htmlEscape(f) << "</code>";
   }
   h << ")</p>\n<table>\n";
   auto meta = [&](const std::string& k, const std::string& v) {
-    h << "<tr><th>" << k << "</th><td>" << htmlEscape(v) << "</td></tr>\n";
+    h << "<tr><th>" << k << "</th><td>" << io::htmlEscape(v) << "</td></tr>\n";
   };
   meta("date", m.date_utc);
   meta("machine", m.machine);
@@ -449,8 +427,8 @@ std::string htmlReport(const VerificationRun& run,
     h << "<h2>Systems</h2>\n<table><tr><th>scenario file</th><th>sha256</th><th>N "
          "(arms)</th><th>checks run</th></tr>\n";
     for (const SystemSummary& s : run.systems)
-      h << "<tr><td><code>" << htmlEscape(s.path) << "</code></td><td><code>" << s.sha256
-        << "</code></td><td class=\"num\">" << s.arms << "</td><td>" << htmlEscape(s.checks_run)
+      h << "<tr><td><code>" << io::htmlEscape(s.path) << "</code></td><td><code>" << s.sha256
+        << "</code></td><td class=\"num\">" << s.arms << "</td><td>" << io::htmlEscape(s.checks_run)
         << "</td></tr>\n";
     h << "</table>\n";
   }
@@ -460,12 +438,13 @@ std::string htmlReport(const VerificationRun& run,
        "<th>system</th><th>result</th><th>value</th><th>tolerance</th><th>samples</th><th>time "
        "[s]</th><th>what the value is</th></tr>\n";
   for (const CheckResult& r : run.results)
-    h << "<tr><td><a href=\"#" << anchor(r) << "\">" << htmlEscape(r.name) << "</a></td><td>"
-      << htmlEscape(r.system.empty() ? "built-in" : r.system) << "</td><td class=\"" << passClass(r)
-      << "\">" << passText(r) << "</td><td class=\"num\">" << htmlEscape(summaryValue(r))
-      << "</td><td class=\"num\">" << htmlEscape(summaryTolerance(r)) << "</td><td class=\"num\">"
-      << r.samples << "</td><td class=\"num\">" << formatNumber(r.seconds) << "</td><td>"
-      << htmlEscape(summaryReason(r)) << "</td></tr>\n";
+    h << "<tr><td><a href=\"#" << anchor(r) << "\">" << io::htmlEscape(r.name) << "</a></td><td>"
+      << io::htmlEscape(r.system.empty() ? "built-in" : r.system) << "</td><td class=\""
+      << passClass(r) << "\">" << passText(r) << "</td><td class=\"num\">"
+      << io::htmlEscape(summaryValue(r)) << "</td><td class=\"num\">"
+      << io::htmlEscape(summaryTolerance(r)) << "</td><td class=\"num\">" << r.samples
+      << "</td><td class=\"num\">" << formatNumber(r.seconds) << "</td><td>"
+      << io::htmlEscape(summaryReason(r)) << "</td></tr>\n";
   h << "</table>\n<h2>Printed equations (design §4)</h2>\n<p>Each suspect spot of the print, "
        "evaluated as printed and in the form that holds, against the truth named in the metric "
        "column.</p>\n<table><tr><th>equation</th><th>spot</th><th>printed form</th><th>error "
@@ -473,11 +452,12 @@ std::string htmlReport(const VerificationRun& run,
        "<th>samples</th><th>metric</th><th>source</th></tr>\n";
   for (const PrintedRow& row : printedRows(run)) {
     const PrintedEquationResult& p = row.record;
-    h << "<tr><td>" << htmlEscape(p.equation) << "</td><td>" << htmlEscape(p.spot) << "</td><td>"
-      << htmlEscape(p.printed_form) << "</td><td class=\"num\">" << formatNumber(p.printed_error)
-      << "</td><td>" << htmlEscape(p.holding_form) << "</td><td class=\"num\">"
-      << formatNumber(p.holding_error) << "</td><td class=\"num\">" << p.samples << "</td><td>"
-      << htmlEscape(p.metric) << "</td><td>" << htmlEscape(row.source) << "</td></tr>\n";
+    h << "<tr><td>" << io::htmlEscape(p.equation) << "</td><td>" << io::htmlEscape(p.spot)
+      << "</td><td>" << io::htmlEscape(p.printed_form) << "</td><td class=\"num\">"
+      << formatNumber(p.printed_error) << "</td><td>" << io::htmlEscape(p.holding_form)
+      << "</td><td class=\"num\">" << formatNumber(p.holding_error) << "</td><td class=\"num\">"
+      << p.samples << "</td><td>" << io::htmlEscape(p.metric) << "</td><td>"
+      << io::htmlEscape(row.source) << "</td></tr>\n";
   }
   h << "</table>\n";
   if (run.external_printed_equations.empty())
@@ -486,10 +466,10 @@ std::string htmlReport(const VerificationRun& run,
          "measures itself.</p>\n";
   h << "<h2>Checks</h2>\n";
   for (const CheckResult& r : run.results) {
-    h << "<h3 id=\"" << anchor(r) << "\">" << htmlEscape(r.name)
-      << htmlEscape(r.system.empty() ? "" : " (" + r.system + ")") << " <span class=\""
+    h << "<h3 id=\"" << anchor(r) << "\">" << io::htmlEscape(r.name)
+      << io::htmlEscape(r.system.empty() ? "" : " (" + r.system + ")") << " <span class=\""
       << passClass(r) << "\">&nbsp;" << passText(r) << "&nbsp;</span></h3>\n"
-      << "<p>" << htmlEscape(r.title) << "</p>\n<table>\n";
+      << "<p>" << io::htmlEscape(r.title) << "</p>\n<table>\n";
     meta("compared", r.compared);
     meta("metric", r.metric);
     meta("tolerance", formatNumber(r.tolerance));
@@ -497,19 +477,19 @@ std::string htmlReport(const VerificationRun& run,
                             (r.worst_at.empty() ? std::string() : " (at " + r.worst_at + ")"));
     meta("samples", std::to_string(r.samples));
     meta("time", formatNumber(r.seconds) + " s");
-    for (const ResultRow& row : r.rows) meta(htmlEscape(row.quantity), row.value);
+    for (const ResultRow& row : r.rows) meta(io::htmlEscape(row.quantity), row.value);
     h << "</table>\n";
     for (const std::string& note : r.notes)
-      h << "<p class=\"note\">" << htmlEscape(note) << "</p>\n";
+      h << "<p class=\"note\">" << io::htmlEscape(note) << "</p>\n";
     for (const Figure& f : r.figures) {
       const std::string key = figureKey(r, f);
       h << "<div class=\"figure\">";
       if (const std::string* svg = findSvg(svgs, key)) {
         h << *svg;
       } else {
-        h << "<p>(figure " << htmlEscape(key) << " not rendered)</p>";
+        h << "<p>(figure " << io::htmlEscape(key) << " not rendered)</p>";
       }
-      if (!f.caption.empty()) h << "<p class=\"caption\">" << htmlEscape(f.caption) << "</p>";
+      if (!f.caption.empty()) h << "<p class=\"caption\">" << io::htmlEscape(f.caption) << "</p>";
       h << "</div>\n";
     }
   }
