@@ -2,7 +2,8 @@
 // (quintic time law, consistent feed-forward, force-axis switches), the spring-damper contact
 // law, the {C} columns of the trajectory, and the fixtures of fixtures/tasks (2 arms pressing
 // on a floor, 4 anisotropic arms on a 45-degree wall, the paper case with a 10 % mass error in
-// the controller's model): both plants agree, and the task-aware acceptance holds.
+// the controller's model, 2 arms following a trajectory CSV on a floor): both plants agree, and
+// the task-aware acceptance holds; waypoint segments ended by a condition on the tool position.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -13,55 +14,13 @@
 #include "coop/control/task.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/sim/scenario_sections.hpp"
+#include "test_control_support.hpp"
 
 using namespace coop;
 using namespace coop::sim;
-namespace fs = std::filesystem;
+using namespace coop::sim::test;
 
 namespace {
-
-std::string sourceRoot() {
-  const std::string file = __FILE__;
-  return file.substr(0, file.rfind("/verification/"));
-}
-
-std::string taskFixture(const std::string& name) {
-  return sourceRoot() + "/fixtures/tasks/" + name;
-}
-
-std::string fileText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// The fixture `name` with `from` replaced by `to` (which must occur), in a temporary file.
-std::string variant(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = fileText(taskFixture(name));
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-  const fs::path p = fs::temp_directory_path() / ("coop_tasks_variant_" + name);
-  std::ofstream(p) << text;
-  return p.string();
-}
-
-struct Recorded {
-  RunResult result;
-  std::vector<TrajectorySample> steps;
-};
-
-Recorded run(const ClosedLoopScenario& s, PlantKind kind, double duration) {
-  auto plant = makePlant(kind, s.model, s.simulation.reduced, s.simulation.reference);
-  Recorded r;
-  RunOptions o;
-  o.duration = duration;
-  o.noise = false;
-  o.on_step = [&r](const TrajectorySample& row) { r.steps.push_back(row); };
-  r.result = runClosedLoop(s, *plant, o);
-  return r;
-}
 
 control::WaypointTaskParameters twoSegments() {
   control::WaypointTaskParameters p;
@@ -191,7 +150,8 @@ TEST_CASE("Task fixtures: both plants agree", "[control][sim][tasks]") {
   // Long enough to cover contact (the floor: the approach, touch-down and the force switch).
   const std::vector<std::pair<const char*, double>> cases = {{"floor_press_2arms.yaml", 1.5},
                                                              {"wall45_circle_4arms.yaml", 1.2},
-                                                             {"paper_mass_error.yaml", 0.3}};
+                                                             {"paper_mass_error.yaml", 0.3},
+                                                             {"trajectory_line_2arms.yaml", 2.0}};
   for (const auto& [name, duration] : cases) {
     INFO(name);
     const ClosedLoopScenario s = loadClosedLoopScenario(taskFixture(name));
@@ -199,16 +159,10 @@ TEST_CASE("Task fixtures: both plants agree", "[control][sim][tasks]") {
     const Recorded b = run(s, PlantKind::Reference, duration);
     REQUIRE(a.result.complete);
     REQUIRE(b.result.complete);
-    REQUIRE(a.steps.size() == b.steps.size());
-    double dp = 0.0, df = 0.0, f_max = 0.0;
-    for (std::size_t k = 0; k < a.steps.size(); ++k) {
-      dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).norm());
-      df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).norm());
-      f_max = std::max(f_max, a.steps[k].tool_wrench.norm());
-    }
-    CHECK(dp < 1e-6);
-    CHECK(df < 1e-4);
-    CHECK(f_max > 0.1);  // in contact: the comparison covers the contact law
+    const Agreement g = agreement(a, b);
+    CHECK(g.position < 1e-6);
+    CHECK(g.wrench < 1e-4);
+    CHECK(g.max_wrench > 0.1);  // in contact: the comparison covers the contact law
   }
 }
 
@@ -354,8 +308,7 @@ TEST_CASE("Sanity warnings", "[control][scenario][tasks]") {
   const auto w = sanityWarnings(floor);
   REQUIRE(w.size() == 1);  // the tool starts 5 mm above the floor
   CHECK_THAT(w[0], Catch::Matchers::Contains("outside the material"));
-  const ClosedLoopScenario paper =
-      loadClosedLoopScenario(sourceRoot() + "/fixtures/paper_peeling.yaml");
+  const ClosedLoopScenario paper = loadClosedLoopScenario(fixture("paper_peeling.yaml"));
   CHECK(sanityWarnings(paper).empty());
   ClosedLoopScenario turned = paper;
   turned.task.orientation = quatFromRpyDeg(Vec3(0, 0, 90));

@@ -103,6 +103,12 @@ void validate(const WaypointTaskParameters& p) {
     if (!s.wrench.allFinite()) throw std::invalid_argument(key + ".wrench: not finite");
     if (!s.orientation.coeffs().allFinite() || std::abs(s.orientation.norm() - 1.0) > 1e-9)
       throw std::invalid_argument(key + ".orientation: not a unit quaternion");
+    const SegmentEndCondition& c = s.until;
+    if (!std::isfinite(c.value)) throw std::invalid_argument(key + ".until: not finite");
+    if (c.kind != SegmentEndCondition::Kind::None && (c.axis < 0 || c.axis > 2))
+      throw std::invalid_argument(key + ".until.axis: must be x, y or z");
+    if (c.kind == SegmentEndCondition::Kind::Within && !(c.value > 0.0))
+      throw std::invalid_argument(key + ".until.distance: must be positive");
   }
 }
 
@@ -114,29 +120,38 @@ std::array<double, 3> quinticTimeLaw(double tau) {
           60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2)};
 }
 
+bool holds(const SegmentEndCondition& c, const Vec3& p_Ct, const Vec3& target_C) {
+  switch (c.kind) {
+    case SegmentEndCondition::Kind::None:
+      return false;
+    case SegmentEndCondition::Kind::Above:
+      return p_Ct[c.axis] > c.value;
+    case SegmentEndCondition::Kind::Below:
+      return p_Ct[c.axis] < c.value;
+    case SegmentEndCondition::Kind::Within:
+      return (p_Ct - target_C).norm() <= c.value;
+  }
+  return false;
+}
+
 WaypointTaskSupervisor::WaypointTaskSupervisor(const WaypointTaskParameters& parameters, double t0,
                                                const Pose& initial_tool_C,
                                                const AxisSelection& initial_force_axes)
-    : parameters_(parameters), force_axes_(initial_force_axes) {
+    : parameters_(parameters),
+      force_axes_(initial_force_axes),
+      ended_by_condition_(parameters.segments.size(), 0) {
   validate(parameters_);
-  double t = t0;
-  Pose start = initial_tool_C;
-  for (WaypointSegment& s : parameters_.segments) {
-    start_times_.push_back(t);
-    start_poses_.push_back(start);
-    t += s.duration;
-    if (!s.sets_position) s.position = start.p;
-    if (!s.sets_orientation) s.orientation = start.q;
-    start.p = s.position;
-    start.q = s.orientation;
-  }
-  enter(0);
+  enter(0, t0, initial_tool_C);
   interpolate(t0);
 }
 
-void WaypointTaskSupervisor::enter(int segment) {
+void WaypointTaskSupervisor::enter(int segment, double t, const Pose& start) {
   segment_ = segment;
   const WaypointSegment& s = parameters_.segments[static_cast<std::size_t>(segment)];
+  start_time_ = t;
+  start_pose_ = start;
+  target_.p = s.sets_position ? s.position : start.p;
+  target_.q = s.sets_orientation ? s.orientation : start.q;
   if (s.sets_force_axes) force_axes_ = s.force_axes;
   reference_.wrench = s.wrench;
 }
@@ -144,29 +159,48 @@ void WaypointTaskSupervisor::enter(int segment) {
 // Position p0 + s (p1 - p0) and orientation exp(s theta u) q0 with the quintic time law; the
 // feed-forward their derivatives (theta u fixed over the segment, so w = theta u ds/dt).
 void WaypointTaskSupervisor::interpolate(double t) {
-  const std::size_t k = static_cast<std::size_t>(segment_);
-  const WaypointSegment& s = parameters_.segments[k];
-  const Pose& start = start_poses_[k];
+  const WaypointSegment& s = parameters_.segments[static_cast<std::size_t>(segment_)];
   const double T = s.duration;
-  const std::array<double, 3> law = quinticTimeLaw((t - start_times_[k]) / T);
-  const Vec3 dp = s.position - start.p;
-  Quat dq = s.orientation * start.q.conjugate();
+  const std::array<double, 3> law = quinticTimeLaw((t - start_time_) / T);
+  const Vec3 dp = target_.p - start_pose_.p;
+  Quat dq = target_.q * start_pose_.q.conjugate();
   if (dq.w() < 0.0) dq.coeffs() = -dq.coeffs();  // the short way round
   const Eigen::AngleAxisd rotation(dq);
   const Vec3 theta_u = rotation.angle() * rotation.axis();
-  reference_.pose.p = start.p + law[0] * dp;
+  reference_.pose.p = start_pose_.p + law[0] * dp;
   reference_.pose.q =
-      (Quat(Eigen::AngleAxisd(law[0] * rotation.angle(), rotation.axis())) * start.q).normalized();
+      (Quat(Eigen::AngleAxisd(law[0] * rotation.angle(), rotation.axis())) * start_pose_.q)
+          .normalized();
   reference_.twist << (law[1] / T) * dp, (law[1] / T) * theta_u;
   reference_.acceleration << (law[2] / (T * T)) * dp, (law[2] / (T * T)) * theta_u;
 }
 
-bool WaypointTaskSupervisor::update(double t, const Motion& /*tool_C*/) {
+bool WaypointTaskSupervisor::update(double t, const Motion& tool_C) {
   bool event = false;
-  while (static_cast<std::size_t>(segment_) + 1 < parameters_.segments.size() &&
-         t >= start_times_[static_cast<std::size_t>(segment_) + 1] - 1e-12) {
-    enter(segment_ + 1);
+  const std::size_t n = parameters_.segments.size();
+  // Ends by duration (several segments may end within one period).
+  while (static_cast<std::size_t>(segment_) + 1 < n &&
+         t >= start_time_ + parameters_.segments[static_cast<std::size_t>(segment_)].duration -
+                  1e-12) {
+    const double end =
+        start_time_ + parameters_.segments[static_cast<std::size_t>(segment_)].duration;
+    enter(segment_ + 1, end, target_);
     event = true;
+  }
+  // The current segment's end condition, once per period: ended, the next segment starts now
+  // from the reference pose of this moment (the last one holds it).
+  const WaypointSegment& s = parameters_.segments[static_cast<std::size_t>(segment_)];
+  if (!held_ && t < start_time_ + s.duration - 1e-12 && holds(s.until, tool_C.pose.p, target_.p)) {
+    interpolate(t);
+    const Pose here = reference_.pose;
+    ended_by_condition_[static_cast<std::size_t>(segment_)] = 1;
+    if (static_cast<std::size_t>(segment_) + 1 < n) {
+      enter(segment_ + 1, t, here);
+      event = true;
+    } else {
+      held_ = true;
+      start_pose_ = target_ = here;
+    }
   }
   interpolate(t);
   return event;

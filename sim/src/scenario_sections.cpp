@@ -1,5 +1,6 @@
 #include "coop/sim/scenario_sections.hpp"
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace coop::sim {
@@ -119,7 +120,27 @@ TaskType readTaskType(const YamlValue& v) {
   if (!v.has("type")) return TaskType::Raster;
   return io::readEnum<TaskType>(v.at("type"),
                                 {{taskTypeName(TaskType::Raster), TaskType::Raster},
-                                 {taskTypeName(TaskType::Waypoints), TaskType::Waypoints}});
+                                 {taskTypeName(TaskType::Waypoints), TaskType::Waypoints},
+                                 {taskTypeName(TaskType::Trajectory), TaskType::Trajectory}});
+}
+
+control::SegmentEndCondition readEndCondition(const YamlValue& v) {
+  v.refuseUnknownKeys({"axis", "above", "below", "distance"});
+  using Kind = control::SegmentEndCondition::Kind;
+  control::SegmentEndCondition c;
+  if (v.has("distance")) {
+    for (const char* key : {"axis", "above", "below"})
+      if (v.has(key)) v.at(key).fail("give either distance or axis with above or below");
+    c.kind = Kind::Within;
+    c.value = io::readPositiveScalar(v.at("distance"));
+    return c;
+  }
+  c.axis = io::readEnum<int>(v.at("axis"), {{"x", 0}, {"y", 1}, {"z", 2}});
+  if (v.has("above") == v.has("below"))
+    v.fail("give one of above or below (a threshold on the tool's ^C coordinate [m])");
+  c.kind = v.has("above") ? Kind::Above : Kind::Below;
+  c.value = io::readScalar(v.at(v.has("above") ? "above" : "below"));
+  return c;
 }
 
 control::WaypointTaskParameters readWaypoints(const YamlValue& v) {
@@ -130,7 +151,8 @@ control::WaypointTaskParameters readWaypoints(const YamlValue& v) {
   control::WaypointTaskParameters p;
   for (std::size_t k = 0; k < segments.size(); ++k) {
     const YamlValue e = segments.at(k);
-    e.refuseUnknownKeys({"duration", "position", "rpy_deg", "orientation", "wrench", "force_axes"});
+    e.refuseUnknownKeys(
+        {"duration", "position", "rpy_deg", "orientation", "wrench", "force_axes", "until"});
     control::WaypointSegment s;
     s.duration = io::readPositiveScalar(e.at("duration"));
     s.sets_position = e.has("position");
@@ -143,6 +165,7 @@ control::WaypointTaskParameters readWaypoints(const YamlValue& v) {
     s.wrench = io::readOptional(e, "wrench", Vec6(Vec6::Zero()), io::readVector<6>);
     s.sets_force_axes = e.has("force_axes");
     if (s.sets_force_axes) s.force_axes = readAxisSelection(e.at("force_axes"));
+    if (e.has("until")) s.until = readEndCondition(e.at("until"));
     p.segments.push_back(s);
   }
   return p;
@@ -161,6 +184,19 @@ control::RasterTaskParameters readTask(const YamlValue& v) {
   if (!(p.x_min < p.x_max)) v.at("x_min").fail("must be below task.x_max");
   p.z_step = io::readPositiveScalar(v.at("z_step"));
   return p;
+}
+
+/// `task.file` (relative to the scenario file's folder unless absolute) and its rows.
+void readTrajectoryTask(const YamlValue& v, ClosedLoopScenario& s) {
+  v.refuseUnknownKeys({"type", "file"});
+  const YamlValue file = v.at("file");
+  const std::string name = io::readString(file);
+  if (name.empty()) file.fail("empty file name");
+  namespace fs = std::filesystem;
+  const fs::path given(name);
+  s.trajectory_file =
+      given.is_absolute() ? name : (fs::path(v.file()).parent_path() / given).string();
+  s.trajectory = readTrajectoryCsv(s.trajectory_file);
 }
 
 ObjectState readObjectState(const YamlValue& v) {
@@ -263,8 +299,10 @@ ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario) {
   s.task_type = readTaskType(task);
   if (s.task_type == TaskType::Raster)
     s.task = readTask(task);
-  else
+  else if (s.task_type == TaskType::Waypoints)
     s.waypoints = readWaypoints(task);
+  else
+    readTrajectoryTask(task, s);
   readSimulation(root.at("simulation"), s.simulation, s.acceptance);
   s.noise = readNoise(root.at("noise"));
   try {

@@ -22,8 +22,10 @@ void validate(const ClosedLoopScenario& s) {
   if (s.environment_type == ContactType::SpringDamper) control::validate(s.spring_damper);
   if (s.task_type == TaskType::Raster)
     control::validate(s.task);
-  else
+  else if (s.task_type == TaskType::Waypoints)
     control::validate(s.waypoints);
+  else
+    control::validate(s.trajectory);
   if (s.controller_model && s.controller_model->numArms() != s.model.numArms())
     throw std::invalid_argument("controller_model.arms: not one entry per arm");
   const SimulationParameters& p = s.simulation;
@@ -40,7 +42,15 @@ void validate(const ClosedLoopScenario& s) {
 }
 
 const char* taskTypeName(TaskType type) {
-  return type == TaskType::Raster ? "raster" : "waypoints";
+  switch (type) {
+    case TaskType::Raster:
+      return "raster";
+    case TaskType::Waypoints:
+      return "waypoints";
+    case TaskType::Trajectory:
+      return "trajectory";
+  }
+  return "?";
 }
 
 const char* contactTypeName(ContactType type) {
@@ -58,6 +68,8 @@ std::unique_ptr<control::TaskSupervisor> makeTaskSupervisor(const ClosedLoopScen
   if (s.task_type == TaskType::Waypoints)
     return std::make_unique<control::WaypointTaskSupervisor>(s.waypoints, t0, tool0_C,
                                                              s.controller.hic.force_axis);
+  if (s.task_type == TaskType::Trajectory)
+    return std::make_unique<control::TrajectoryTaskSupervisor>(s.trajectory, t0);
   return std::make_unique<control::RasterTaskSupervisor>(s.task, tool0_C,
                                                          s.controller.hic.force_axis);
 }
@@ -206,6 +218,9 @@ class MetricsObserver final : public ClosedLoopObserver {
       if (!leg.force_axes[static_cast<std::size_t>(j)])
         position_error = std::max(position_error, std::abs(p_C[j] - ref.pose.p[j]));
     leg.max_position_error = std::max(leg.max_position_error, position_error);  // whole leg
+    for (int j = 0; j < 6; ++j)
+      if (leg.force_axes[static_cast<std::size_t>(j)])
+        m_.max_force_reference = std::max(m_.max_force_reference, std::abs(ref_C[j]));
     if (position_error > s_.acceptance.path_tolerance) leg_last_outside_ = v.t;
     leg.position_settling_time =
         leg_last_outside_ < 0.0 ? 0.0 : leg_last_outside_ + dt_ - leg.start;
@@ -506,6 +521,22 @@ std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
       w.push_back("task.rpy_deg: " + number(a) +
                   " degrees from the tool's initial orientation in {C}");
     has_reference[0] = has_reference[2] = true;
+  } else if (s.task_type == TaskType::Trajectory) {
+    const control::TrajectoryRow& first = s.trajectory.rows.front();
+    const double a = angleDeg(first.orientation, q_C);
+    if (a > 30.0)
+      w.push_back(s.trajectory_file + ": row 0: orientation " + number(a) +
+                  " degrees from the tool's initial orientation in {C}");
+    axes = AxisSelection{};  // the rows' selections replace controller.hic.force_axes
+    const std::vector<control::TrajectoryRow>& rows = s.trajectory.rows;
+    for (std::size_t k = 0; k < rows.size(); ++k)  // the wrench is linear to the next row's
+      for (std::size_t j = 0; j < 6; ++j) {
+        const int i = static_cast<int>(j);
+        axes[j] = axes[j] || rows[k].force_axes[j];
+        if (rows[k].force_axes[j] &&
+            (rows[k].wrench[i] != 0.0 || (k + 1 < rows.size() && rows[k + 1].wrench[i] != 0.0)))
+          has_reference[j] = true;
+      }
   } else {
     std::array<bool, 6> selected = axes;
     for (std::size_t k = 0; k < s.waypoints.segments.size(); ++k) {
@@ -532,8 +563,8 @@ std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
 
 namespace {
 
-/// The checks of a waypoint task: position settling after each switch, force error after
-/// each switch (where a force axis is selected), path error, all in {C}.
+/// The checks of a waypoint or trajectory task: position settling after each switch, force
+/// error after each switch (where a force axis is selected), path error, all in {C}.
 std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const RunResult& r) {
   const AcceptanceParameters& a = s.acceptance;
   const RunMetrics& m = r.metrics;
@@ -541,15 +572,13 @@ std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const R
   auto add = [&](std::string name, double value, double limit, bool pass, std::string what) {
     checks.push_back({std::move(name), value, limit, pass, std::move(what)});
   };
-  double worst_settling = 0.0, worst_force = 0.0, force_scale = 0.0;
+  double worst_settling = 0.0, worst_force = 0.0;
+  const double force_scale = m.max_force_reference;
   bool any_force_axis = false;
   for (const LegMetrics& leg : m.legs) {
     worst_settling = std::max(worst_settling, leg.position_settling_time);
     for (int j = 0; j < 6; ++j)
-      if (leg.force_axes[static_cast<std::size_t>(j)]) {
-        any_force_axis = true;
-        force_scale = std::max(force_scale, std::abs(leg.reference[j]));
-      }
+      if (leg.force_axes[static_cast<std::size_t>(j)]) any_force_axis = true;
     if (leg.samples > 0) worst_force = std::max(worst_force, leg.max_force_error);
   }
   add("position_settling_time", worst_settling, a.settling_time,
@@ -570,7 +599,7 @@ std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const R
 }  // namespace
 
 std::vector<AcceptanceCheck> acceptanceChecks(const ClosedLoopScenario& s, const RunResult& r) {
-  if (s.task_type == TaskType::Waypoints) return waypointChecks(s, r);
+  if (s.task_type != TaskType::Raster) return waypointChecks(s, r);
   const AcceptanceParameters& a = s.acceptance;
   const RunMetrics& m = r.metrics;
   std::vector<AcceptanceCheck> checks;

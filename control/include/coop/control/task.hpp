@@ -2,8 +2,9 @@
 // {C}: for 0 <= t < plunge_duration the tool plunges to the depth with zero tangential force
 // references; then force legs -X until ^C x_t <= x_min, -Z until z_step lower, +X until
 // ^C x_t >= x_max, -Z z_step, repeated. The inactive tangential axis has reference 0.
-// Beside it the waypoint supervisor (segments with a quintic time law) and the interface the
-// closed loop drives both through (TaskSupervisor).
+// Beside it the waypoint supervisor (segments with a quintic time law and optional end
+// conditions on the tool position) and the interface the closed loop drives every task through
+// (TaskSupervisor); the trajectory task (time-stamped rows) is in trajectory_task.hpp.
 #pragma once
 
 #include <array>
@@ -92,12 +93,29 @@ class RasterTaskSupervisor final : public TaskSupervisor {
   double z_leg_start_ = 0.0;
 };
 
+/// An end condition of a waypoint segment on the tool position ^C p_t, checked once per control
+/// period (the segment's duration is then a timeout):
+///  - Above / Below: ^C p_t[axis] > value / < value (axis 0, 1, 2 = x, y, z of {C}; e.g. y
+///    above 0 on a floor: in contact);
+///  - Within: |^C p_t - the segment's position target| <= value.
+struct SegmentEndCondition {
+  enum class Kind { None, Above, Below, Within };
+  Kind kind = Kind::None;
+  int axis = 1;        ///< 0, 1, 2: x, y, z of {C} (Above, Below)
+  double value = 0.0;  ///< [m]: the threshold (Above, Below) or the distance (Within, > 0)
+};
+
+/// Whether `condition` holds for the tool at ^C p_t with the segment's target ^C p_t^d.
+bool holds(const SegmentEndCondition& condition, const Vec3& p_Ct, const Vec3& target_C);
+
 /// One segment of a waypoint task, in {C}: over `duration` the position axes move from the
 /// previous segment's end pose (the tool's initial pose for the first) to `position` and
 /// `orientation` (each kept from the previous end when not set) with the quintic time law of
 /// quinticTimeLaw; `wrench` is ^C h_t^d on the force axes over the whole segment;
 /// `force_axes` (when set) replaces the selection from the segment's start on (it stays for
-/// later segments that set none).
+/// later segments that set none). With an end condition `until`, the segment ends at the first
+/// control period at which it holds, or after `duration` (a timeout), whichever comes first;
+/// ended by its condition, the next segment starts from the reference pose of that moment.
 struct WaypointSegment {
   double duration = 1.0;  ///< [s] > 0
   bool sets_position = true, sets_orientation = true;
@@ -106,6 +124,7 @@ struct WaypointSegment {
   Vec6 wrench = Vec6::Zero();           ///< ^C h_t^d [N, N m]
   bool sets_force_axes = false;
   AxisSelection force_axes{};
+  SegmentEndCondition until;  ///< Kind::None: the segment lasts `duration`
 };
 
 struct WaypointTaskParameters {
@@ -120,11 +139,12 @@ void validate(const WaypointTaskParameters& parameters);
 /// and acceleration at both ends. Returns {s, ds/dtau, d2s/dtau2}.
 std::array<double, 3> quinticTimeLaw(double tau);
 
-/// The waypoint task: segment k runs over [t0 + T_0 + ... + T_{k-1}, ... + T_k); after the
-/// last it holds the last segment's end pose and wrench. Position: p0 + s (p1 - p0);
-/// orientation: exp(s theta u) q0 with theta u the rotation vector of q1 q0^-1 ({C}
-/// components); velocity and acceleration feed-forward the exact derivatives of both. Every
-/// segment start after the first is an event.
+/// The waypoint task: segment k starts when segment k-1 ends (the first at t0) and ends after
+/// its duration, or earlier when its end condition holds (checked once per control period, in
+/// update); after the last it holds the last reference pose and wrench. Position:
+/// p0 + s (p1 - p0); orientation: exp(s theta u) q0 with theta u the rotation vector of
+/// q1 q0^-1 ({C} components); velocity and acceleration feed-forward the exact derivatives of
+/// both. Every segment start after the first is an event.
 class WaypointTaskSupervisor final : public TaskSupervisor {
  public:
   WaypointTaskSupervisor(const WaypointTaskParameters& parameters, double t0,
@@ -136,17 +156,26 @@ class WaypointTaskSupervisor final : public TaskSupervisor {
   int legIndex() const override { return segment_; }
   std::string legName() const override { return "segment " + std::to_string(segment_); }
   int phaseCode() const override { return segment_; }
+  /// When the current segment started [s].
+  double segmentStart() const { return start_time_; }
+  /// Whether segment k ended by its end condition (false: by its duration, or not yet ended).
+  bool endedByCondition(int k) const {
+    return ended_by_condition_[static_cast<std::size_t>(k)] != 0;
+  }
 
  private:
-  void enter(int segment);
+  /// Starts `segment` at t from `start` (unset targets resolved from it).
+  void enter(int segment, double t, const Pose& start);
   void interpolate(double t);
 
   WaypointTaskParameters parameters_;
-  std::vector<double> start_times_;  ///< of each segment
-  std::vector<Pose> start_poses_;    ///< of each segment
+  double start_time_ = 0.0;   ///< of the current segment
+  Pose start_pose_, target_;  ///< of the current segment (targets resolved)
   ToolReference reference_;
   AxisSelection force_axes_;
   int segment_ = 0;
+  bool held_ = false;  ///< the last segment ended by its condition: its pose is held
+  std::vector<char> ended_by_condition_;
 };
 
 }  // namespace coop::control

@@ -15,9 +15,11 @@
 //     spring_damper: stiffness, damping, friction (none | viscous | coulomb, optional),
 //                    viscous_friction | friction_coefficient, slip_velocity (optional)
 //   task:
-//     type: raster (optional, the default) | waypoints
+//     type: raster (optional, the default) | waypoints | trajectory
 //     raster: {plunge_duration, depth, rpy_deg (optional), force, x_min, x_max, z_step}
-//     waypoints: segments: [{duration, position, rpy_deg | orientation, wrench, force_axes}]
+//     waypoints: segments: [{duration, position, rpy_deg | orientation, wrench, force_axes,
+//                            until (optional): {axis, above | below} | {distance}}]
+//     trajectory: file (a CSV of time-stamped references, relative to the scenario file)
 //   controller_model: (optional; read by io::loadScenario)
 //   simulation:
 //     duration, output_rate, constraint_tolerance,
@@ -38,6 +40,11 @@ namespace coop::sim {
 /// The closed-loop scenario of a loaded scenario file. Throws coop::io::InputError naming the
 /// file, the key and the reason.
 ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario);
+
+/// The rows of a trajectory task's CSV file (columns: docs/scenario.md). Read with
+/// io::readInputFile (a regular file, bounded); throws coop::io::InputError(path, "line L",
+/// reason) for a bad header or row (the key empty when the file as a whole is at fault).
+control::TrajectoryTaskParameters readTrajectoryCsv(const std::string& path);
 
 /// Convenience: loadScenario + readClosedLoopScenario.
 ClosedLoopScenario loadClosedLoopScenario(const std::string& path);

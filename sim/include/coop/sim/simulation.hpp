@@ -15,6 +15,7 @@
 #include "coop/control/controller.hpp"
 #include "coop/control/environment.hpp"
 #include "coop/control/task.hpp"
+#include "coop/control/trajectory_task.hpp"
 #include "coop/sim/plant.hpp"
 
 namespace coop::sim {
@@ -49,7 +50,7 @@ struct AcceptanceParameters {
 };
 
 /// `task.type`.
-enum class TaskType { Raster, Waypoints };
+enum class TaskType { Raster, Waypoints, Trajectory };
 /// `environment.type`.
 enum class ContactType { Peeling, SpringDamper };
 
@@ -63,8 +64,10 @@ struct ClosedLoopScenario {
   control::PeelingEnvironmentParameters environment;
   control::SpringDamperParameters spring_damper;  ///< ContactType::SpringDamper
   TaskType task_type = TaskType::Raster;
-  control::RasterTaskParameters task;         ///< TaskType::Raster
-  control::WaypointTaskParameters waypoints;  ///< TaskType::Waypoints
+  control::RasterTaskParameters task;            ///< TaskType::Raster
+  control::WaypointTaskParameters waypoints;     ///< TaskType::Waypoints
+  control::TrajectoryTaskParameters trajectory;  ///< TaskType::Trajectory
+  std::string trajectory_file;  ///< TaskType::Trajectory: the CSV file's path (as resolved)
   NoiseParameters noise;
   SimulationParameters simulation;
   AcceptanceParameters acceptance;
@@ -142,7 +145,8 @@ struct RunMetrics {
   double rms_orientation_error = 0.0;                         ///< |e| over the run [rad]
   double max_internal_commanded = 0.0, max_internal_measured = 0.0;  ///< over output rows
   double max_constraint_error = 0.0;
-  double max_path_error = 0.0;  ///< max over the legs' max_position_error [m]
+  double max_path_error = 0.0;       ///< max over the legs' max_position_error [m]
+  double max_force_reference = 0.0;  ///< max |h_t^d| over the force axes of {C} [N | N m]
   long control_steps = 0;
 };
 
