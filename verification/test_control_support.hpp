@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -83,6 +84,41 @@ inline Agreement agreement(const Recorded& a, const Recorded& b) {
     g.max_wrench = std::max(g.max_wrench, a.steps[k].tool_wrench.norm());
   }
   return g;
+}
+
+/// A CSV file with `#` comment lines and a header row: each column by name.
+struct CsvColumns {
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> columns;
+  const std::vector<double>& operator[](const std::string& name) const {
+    const auto it = columns.find(name);
+    REQUIRE(it != columns.end());
+    return it->second;
+  }
+  std::size_t rows() const { return columns.empty() ? 0 : columns.begin()->second.size(); }
+};
+inline CsvColumns readCsvColumns(const std::string& path) {
+  CsvColumns c;
+  std::istringstream in(fileText(path));
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    return f;
+  };
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (c.names.empty()) {
+      c.names = split(line);
+      continue;
+    }
+    const std::vector<std::string> f = split(line);
+    REQUIRE(f.size() == c.names.size());
+    for (std::size_t i = 0; i < f.size(); ++i) c.columns[c.names[i]].push_back(std::stod(f[i]));
+  }
+  return c;
 }
 
 }  // namespace coop::sim::test

@@ -318,3 +318,102 @@ TEST_CASE("Sanity warnings", "[control][scenario][tasks]") {
   CHECK_THAT(t[0], Catch::Matchers::Contains("task.rpy_deg"));
   CHECK_THAT(t[1], Catch::Matchers::Contains("force axis y"));
 }
+
+TEST_CASE("Waypoint segments ended by a condition on the tool position", "[control][task][until]") {
+  using Kind = control::SegmentEndCondition::Kind;
+  control::WaypointTaskParameters p;
+  control::WaypointSegment approach;  // towards 2 mm deep, until deeper than 0.3 mm
+  approach.duration = 2.0;
+  approach.position = Vec3(0, 0.002, 0);
+  approach.sets_orientation = false;
+  approach.until = {Kind::Above, 1, 0.0003};
+  control::WaypointSegment press;  // y force-controlled; keeps the pose it starts from
+  press.duration = 1.0;
+  press.sets_position = press.sets_orientation = false;
+  press.wrench << 0, 10, 0, 0, 0, 0;
+  press.sets_force_axes = true;
+  press.force_axes = {false, true, false, false, false, false};
+  control::WaypointSegment retract;  // back up, until within 1 mm of the target (last segment)
+  retract.duration = 1.0;
+  retract.position = Vec3(0, -0.01, 0);
+  retract.sets_orientation = false;
+  retract.sets_force_axes = true;
+  retract.force_axes = {};
+  retract.until = {Kind::Within, 1, 0.001};
+  p.segments = {approach, press, retract};
+  Pose start;
+  start.p = Vec3(0, -0.001, 0);
+  const double t0 = 0.5;
+  auto tool = [](double y) {
+    Motion m;
+    m.pose.p = Vec3(0, y, 0);
+    return m;
+  };
+  control::WaypointTaskSupervisor s(p, t0, start, control::AxisSelection{});
+  // Not yet: y at the threshold is not above it.
+  CHECK_FALSE(s.update(t0 + 0.5, tool(0.0003)));
+  CHECK(s.legIndex() == 0);
+  const Vec3 reference_before = s.reference().pose.p;
+  // Above it at t0 + 0.6: the segment ends now; the next starts from the reference pose of
+  // this moment (not the approach's target), with its own selection and wrench.
+  control::WaypointTaskSupervisor probe(p, t0, start, control::AxisSelection{});
+  probe.update(t0 + 0.6, tool(0.0));
+  const Vec3 reference_at_end = probe.reference().pose.p;
+  CHECK(reference_at_end.y() > reference_before.y());
+  CHECK(s.update(t0 + 0.6, tool(0.00031)));
+  CHECK(s.legIndex() == 1);
+  CHECK(s.endedByCondition(0));
+  CHECK(s.segmentStart() == Approx(t0 + 0.6));
+  CHECK(s.forceAxes()[1]);
+  CHECK(s.reference().wrench[1] == 10.0);
+  CHECK((s.reference().pose.p - reference_at_end).norm() < 1e-15);
+  CHECK(s.reference().twist.norm() == 0.0);
+  // The press has no condition: it lasts its duration, then the retract starts (from the
+  // press's end pose, i.e. where the approach stopped).
+  CHECK_FALSE(s.update(t0 + 1.5, tool(0.002)));
+  CHECK(s.update(t0 + 1.6, tool(0.002)));
+  CHECK(s.legIndex() == 2);
+  CHECK_FALSE(s.endedByCondition(1));
+  CHECK(s.segmentStart() == Approx(t0 + 1.6));
+  // The retract (last) ends within 1 mm of its target: the reference pose of that moment is
+  // held from then on, at rest.
+  CHECK_FALSE(s.update(t0 + 1.9, tool(-0.0085)));
+  CHECK_FALSE(s.endedByCondition(2));
+  CHECK_FALSE(s.update(t0 + 2.0, tool(-0.0095)));
+  CHECK(s.endedByCondition(2));
+  const Vec3 held = s.reference().pose.p;
+  CHECK(held.y() > -0.01 + 1e-4);  // stopped short of the target
+  s.update(t0 + 5.0, tool(-0.0095));
+  CHECK((s.reference().pose.p - held).norm() == 0.0);
+  CHECK(s.reference().twist.norm() == 0.0);
+  // A condition that never holds: the duration is a timeout.
+  control::WaypointTaskSupervisor timeout(p, t0, start, control::AxisSelection{});
+  CHECK_FALSE(timeout.update(t0 + 1.999, tool(-0.001)));
+  CHECK(timeout.update(t0 + 2.0, tool(-0.001)));
+  CHECK_FALSE(timeout.endedByCondition(0));
+  CHECK((timeout.reference().pose.p - Vec3(0, 0.002, 0)).norm() < 1e-15);
+}
+
+TEST_CASE("Bad segment end conditions are refused naming the key", "[control][scenario][until]") {
+  const char* floor = "floor_press_2arms.yaml";
+  const std::string from = "{duration: 1.0, position: [0, 0.0005, 0]}";
+  auto refused = [&](const std::string& until, const std::string& key) {
+    const std::string path =
+        variant(floor, from, "{duration: 1.0, position: [0, 0.0005, 0], until: " + until + "}");
+    try {
+      loadClosedLoopScenario(path);
+    } catch (const io::InputError& e) {
+      INFO(e.what());
+      CHECK(std::string(e.what()).find(key) != std::string::npos);
+      return;
+    }
+    FAIL("accepted: " << until);
+  };
+  refused("{axis: w, above: 0}", "task.segments[0].until.axis");
+  refused("{axis: y}", "task.segments[0].until");
+  refused("{axis: y, above: 0, below: 1}", "task.segments[0].until");
+  refused("{distance: 0}", "task.segments[0].until.distance");
+  refused("{distance: 0.1, axis: y}", "task.segments[0].until.axis");
+  refused("{axis: y, above: .nan}", "task.segments[0].until.above");
+  refused("{axis: y, beyond: 0}", "task.segments[0].until");
+}

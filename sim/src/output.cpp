@@ -117,6 +117,23 @@ std::string formatNumber(double v) {
   return s;
 }
 
+/// The columns after columns(): h_o^t, then per arm (1-based) h_i^d, h_i and the EE pose,
+/// all in {W}.
+std::vector<std::pair<std::string, std::string>> appendedColumns(int num_arms) {
+  static const char* wrench[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+  static const char* pose[7] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  std::vector<std::pair<std::string, std::string>> c;
+  for (int j = 0; j < 6; ++j)
+    c.emplace_back(std::string("object_cmd_") + wrench[j], j < 3 ? "N" : "N m");
+  for (int i = 1; i <= num_arms; ++i) {
+    const std::string arm = "arm" + std::to_string(i) + "_";
+    for (const char* kind : {"hd_", "h_"})
+      for (int j = 0; j < 6; ++j) c.emplace_back(arm + kind + wrench[j], j < 3 ? "N" : "N m");
+    for (int j = 0; j < 7; ++j) c.emplace_back(arm + pose[j], j < 3 ? "m" : "1");
+  }
+  return c;
+}
+
 }  // namespace
 
 void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scenario,
@@ -132,15 +149,25 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
       " ref_f*: h_t^d; meas_*: the F/T sensor; tool_e*: tool orientation error in {C};"
       " internal_*: |(I - G^+ G) h| of the commanded h_i^d and of the plant's grasp wrenches;"
       " *_C: the same in the constraint frame {C} (tool pose, twist, wrenches, references,"
-      " errors); force_axes: the selection S as bits (x 1, y 2, z 4, rx 8, ry 16, rz 32)\n";
+      " errors); force_axes: the selection S as bits (x 1, y 2, z 4, rx 8, ry 16, rz 32);"
+      " object_cmd_*: the commanded object wrench h_o^t (about the COM); arm<i>_hd_*: h_i^d,"
+      " arm<i>_h_*: the plant's h_i (about grasp point i), arm<i>_{x..qz}: the EE pose (world)\n";
   if (!r.complete) text += "# INCOMPLETE: " + r.failure + "\n";
+  const int num_arms = scenario.model.numArms();
+  const auto appended = appendedColumns(num_arms);
   text += "# units:";
   for (std::size_t i = 0; i < columns().size(); ++i)
     text += std::string(i ? "," : " ") + columns()[i].unit;
+  for (const auto& c : appended) text += "," + c.second;
   text += "\n";
   for (std::size_t i = 0; i < columns().size(); ++i)
     text += std::string(i ? "," : "") + columns()[i].name;
+  for (const auto& c : appended) text += "," + c.first;
   text += "\n";
+  if (r.arm_samples.size() != r.samples.size() * static_cast<std::size_t>(num_arms) ||
+      (!r.samples.empty() && r.num_arms != num_arms))
+    throw std::logic_error("writeTrajectoryCsv: the result's per-arm samples do not match");
+  std::size_t row = 0;
   std::string line;
   for (const TrajectorySample& s : r.samples) {
     line.clear();
@@ -175,6 +202,18 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
     for (int j = 0; j < 3; ++j) add(s.reference_velocity_C[j]);
     for (int j = 0; j < 3; ++j) add(s.tool_position_C[j] - s.reference_position_C[j]);
     add(s.force_axes);
+    for (int j = 0; j < 6; ++j) add(s.object_wrench_commanded[j]);
+    for (int i = 0; i < num_arms; ++i) {
+      const ArmSample& a = r.arm(row, i);
+      for (int j = 0; j < 6; ++j) add(a.commanded_wrench[j]);
+      for (int j = 0; j < 6; ++j) add(a.wrench[j]);
+      for (int j = 0; j < 3; ++j) add(a.end_effector.p[j]);
+      add(a.end_effector.q.w());
+      add(a.end_effector.q.x());
+      add(a.end_effector.q.y());
+      add(a.end_effector.q.z());
+    }
+    ++row;
     text += line;
     text += '\n';
   }

@@ -77,7 +77,8 @@ ContactType readContactType(const YamlValue& v) {
   if (!v.has("type")) return ContactType::Peeling;
   return io::readEnum<ContactType>(
       v.at("type"), {{contactTypeName(ContactType::Peeling), ContactType::Peeling},
-                     {contactTypeName(ContactType::SpringDamper), ContactType::SpringDamper}});
+                     {contactTypeName(ContactType::SpringDamper), ContactType::SpringDamper},
+                     {contactTypeName(ContactType::None), ContactType::None}});
 }
 
 control::PeelingEnvironmentParameters readEnvironment(const YamlValue& v) {
@@ -290,6 +291,9 @@ ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario) {
   s.environment_type = readContactType(environment);
   if (s.environment_type == ContactType::Peeling) {
     s.environment = readEnvironment(environment);
+  } else if (s.environment_type == ContactType::None) {
+    environment.refuseUnknownKeys({"type", "surface"});  // {C} = {W} unless a surface is given
+    if (environment.has("surface")) s.environment.surface = readSurface(environment);
   } else {
     s.environment.surface = readSurface(environment);
     s.spring_damper = readSpringDamper(environment);

@@ -54,12 +54,21 @@ const char* taskTypeName(TaskType type) {
 }
 
 const char* contactTypeName(ContactType type) {
-  return type == ContactType::Peeling ? "peeling" : "spring_damper";
+  switch (type) {
+    case ContactType::Peeling:
+      return "peeling";
+    case ContactType::SpringDamper:
+      return "spring_damper";
+    case ContactType::None:
+      return "none";
+  }
+  return "?";
 }
 
 std::unique_ptr<control::ContactModel> makeContactModel(const ClosedLoopScenario& s) {
   if (s.environment_type == ContactType::SpringDamper)
     return std::make_unique<control::SpringDamperContact>(s.environment.surface, s.spring_damper);
+  if (s.environment_type == ContactType::None) return std::make_unique<control::NoContact>();
   return std::make_unique<control::PeelingEnvironment>(s.environment);
 }
 
@@ -284,7 +293,10 @@ class RecordingObserver final : public ClosedLoopObserver {
         stacked_(VecX::Zero(6 * n_)),
         scratch_(VecX::Zero(6 * n_)),
         p_oi_(static_cast<std::size_t>(n_), Vec3::Zero()) {
-    result_.samples.reserve(static_cast<std::size_t>(loop.steps() / decimation_ + 2));
+    const auto rows = static_cast<std::size_t>(loop.steps() / decimation_ + 2);
+    result_.samples.reserve(rows);
+    result_.num_arms = n_;
+    result_.arm_samples.reserve(rows * static_cast<std::size_t>(n_));
   }
 
   void onStep(const StepView& v) override {
@@ -300,6 +312,7 @@ class RecordingObserver final : public ClosedLoopObserver {
     row.measured_wrench = v.h_e_measured;
     row.object = v.state->pose;
     row.constraint_error = v.constraint_error;
+    row.object_wrench_commanded = v.out->object_wrench_target;
     row.phase = v.task->phaseCode();
     row.leg = v.task->legIndex();
     row.reference_wrench = rotateSpatial(R_WC_, reference.wrench);
@@ -317,8 +330,11 @@ class RecordingObserver final : public ClosedLoopObserver {
                                                   v.out->arm_wrenches_stacked, scratch_);
       plant_.graspWrenches(grasp_wrenches_);
       for (int i = 0; i < n_; ++i) {
-        stacked_.segment<6>(6 * i) = grasp_wrenches_[static_cast<std::size_t>(i)];
-        p_oi_[static_cast<std::size_t>(i)] = v.state->pose.q * s_.model.arms[i].grasp.p;
+        const auto u = static_cast<std::size_t>(i);
+        stacked_.segment<6>(6 * i) = grasp_wrenches_[u];
+        p_oi_[u] = v.state->pose.q * s_.model.arms[i].grasp.p;
+        result_.arm_samples.push_back({v.out->arm_wrenches[u], grasp_wrenches_[u],
+                                       composePose(v.state->pose, s_.model.arms[u].grasp)});
       }
       row.internal_measured = internalWrenchNorm(p_oi_, stacked_, scratch_);
       metrics_.addInternal(row.internal_commanded, row.internal_measured);
@@ -371,6 +387,8 @@ ClosedLoop::ClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOptio
     plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, *peeling));
   else if (const auto* spring = dynamic_cast<const control::SpringDamperContact*>(contact_.get()))
     plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, *spring));
+  else
+    plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, control::NoContact()));
   const ToolPoint tool = toolPoint(model, state_);
   const Pose tool_W{tool.p_Wt, state_.pose.q * model.object.tool.q};
   Pose tool0_C;
@@ -505,7 +523,7 @@ std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
     std::snprintf(b, sizeof b, "%.4g", v);
     return std::string(b);
   };
-  if (p_C.y() < -1e-9)
+  if (s.environment_type != ContactType::None && p_C.y() < -1e-9)
     w.push_back(
         "simulation.initial_state: the tool starts outside the material side of {C} (^C y = " +
         number(p_C.y()) + " m < 0): no contact until the task moves it there");

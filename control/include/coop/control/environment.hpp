@@ -123,6 +123,12 @@ class SpringDamperContact final : public ContactModel {
   Mat3 R_WC_;
 };
 
+/// No environment (free motion): h_e = 0 everywhere.
+class NoContact final : public ContactModel {
+ public:
+  void toolWrench(const Vec3&, const Vec3&, Vec6& h_e) const override { h_e.setZero(); }
+};
+
 /// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
 /// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e).
 Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,

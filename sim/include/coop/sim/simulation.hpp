@@ -52,7 +52,7 @@ struct AcceptanceParameters {
 /// `task.type`.
 enum class TaskType { Raster, Waypoints, Trajectory };
 /// `environment.type`.
-enum class ContactType { Peeling, SpringDamper };
+enum class ContactType { Peeling, SpringDamper, None };
 
 struct ClosedLoopScenario {
   CooperativeModel model;  ///< the plant (and the controller's model unless controller_model)
@@ -101,6 +101,7 @@ struct TrajectorySample {
   double internal_commanded = 0.0;               ///< |(I - G^+ G) h^d| [N, N m]
   double internal_measured = 0.0;                ///< |(I - G^+ G) h| of the plant's grasp wrenches
   double constraint_error = 0.0;                 ///< plant weld error
+  Vec6 object_wrench_commanded = Vec6::Zero();   ///< h_o^t (Eq. 22), about the COM
   int phase = 0;                                 ///< TaskSupervisor::phaseCode
   int leg = 0;                                   ///< 0 plunge / first segment, then 1, 2, ...
   // The same in {C}:
@@ -112,6 +113,13 @@ struct TrajectorySample {
   Vec3 reference_position_C = Vec3::Zero();  ///< ^C p_t^d [m]
   Vec3 reference_velocity_C = Vec3::Zero();  ///< ^C v_t^d [m/s]
   int force_axes = 0;  ///< the selection S as bits (x = 1, y = 2, ... rz = 32)
+};
+
+/// One arm on one output row (world components).
+struct ArmSample {
+  Vec6 commanded_wrench = Vec6::Zero();  ///< h_i^d (Eq. 23), about grasp point i
+  Vec6 wrench = Vec6::Zero();            ///< h_i of the plant (Plant::graspWrenches)
+  Pose end_effector;                     ///< x_WO composed with the grasp ^O x_i (plant model)
 };
 
 /// Force tracking over one leg (between two reference switches).
@@ -166,6 +174,12 @@ struct RunResult {
   std::string failure;  ///< why the run stopped early (empty when complete)
   double end_time = 0.0;
   std::vector<TrajectorySample> samples;  ///< at the output rate
+  int num_arms = 0;
+  /// Per arm on each output row: samples.size() x num_arms, row-major (arm(row, i)).
+  std::vector<ArmSample> arm_samples;
+  const ArmSample& arm(std::size_t row, int i) const {
+    return arm_samples[row * static_cast<std::size_t>(num_arms) + static_cast<std::size_t>(i)];
+  }
   RunMetrics metrics;
   PlantKind plant = PlantKind::Reduced;
   std::uint64_t seed = 0;
