@@ -9,7 +9,8 @@
 //                                         # diagonal entries of W_i; optional otherwise)
 //     hic: {force_axes: [6 bools], mass: [6], damping: [6], stiffness: [6]}   # axes of {C}
 //   environment:
-//     type: peeling (optional, the default) | spring_damper
+//     type: peeling (optional, the default) | spring_damper | none (free motion; surface
+//           optional)
 //     surface: {position: [..], rpy_deg: [..]}     # {C} in {W} (Eq. 35)
 //     peeling: force_coefficient, torque_coefficient, normal_coefficient (optional, 0)
 //     spring_damper: stiffness, damping, friction (none | viscous | coulomb, optional),
