@@ -22,8 +22,10 @@ void validate(const ClosedLoopScenario& s) {
   if (s.environment_type == ContactType::SpringDamper) control::validate(s.spring_damper);
   if (s.task_type == TaskType::Raster)
     control::validate(s.task);
-  else
+  else if (s.task_type == TaskType::Waypoints)
     control::validate(s.waypoints);
+  else
+    control::validate(s.trajectory);
   if (s.controller_model && s.controller_model->numArms() != s.model.numArms())
     throw std::invalid_argument("controller_model.arms: not one entry per arm");
   const SimulationParameters& p = s.simulation;
@@ -40,16 +42,33 @@ void validate(const ClosedLoopScenario& s) {
 }
 
 const char* taskTypeName(TaskType type) {
-  return type == TaskType::Raster ? "raster" : "waypoints";
+  switch (type) {
+    case TaskType::Raster:
+      return "raster";
+    case TaskType::Waypoints:
+      return "waypoints";
+    case TaskType::Trajectory:
+      return "trajectory";
+  }
+  return "?";
 }
 
 const char* contactTypeName(ContactType type) {
-  return type == ContactType::Peeling ? "peeling" : "spring_damper";
+  switch (type) {
+    case ContactType::Peeling:
+      return "peeling";
+    case ContactType::SpringDamper:
+      return "spring_damper";
+    case ContactType::None:
+      return "none";
+  }
+  return "?";
 }
 
 std::unique_ptr<control::ContactModel> makeContactModel(const ClosedLoopScenario& s) {
   if (s.environment_type == ContactType::SpringDamper)
     return std::make_unique<control::SpringDamperContact>(s.environment.surface, s.spring_damper);
+  if (s.environment_type == ContactType::None) return std::make_unique<control::NoContact>();
   return std::make_unique<control::PeelingEnvironment>(s.environment);
 }
 
@@ -58,6 +77,8 @@ std::unique_ptr<control::TaskSupervisor> makeTaskSupervisor(const ClosedLoopScen
   if (s.task_type == TaskType::Waypoints)
     return std::make_unique<control::WaypointTaskSupervisor>(s.waypoints, t0, tool0_C,
                                                              s.controller.hic.force_axis);
+  if (s.task_type == TaskType::Trajectory)
+    return std::make_unique<control::TrajectoryTaskSupervisor>(s.trajectory, t0);
   return std::make_unique<control::RasterTaskSupervisor>(s.task, tool0_C,
                                                          s.controller.hic.force_axis);
 }
@@ -206,6 +227,9 @@ class MetricsObserver final : public ClosedLoopObserver {
       if (!leg.force_axes[static_cast<std::size_t>(j)])
         position_error = std::max(position_error, std::abs(p_C[j] - ref.pose.p[j]));
     leg.max_position_error = std::max(leg.max_position_error, position_error);  // whole leg
+    for (int j = 0; j < 6; ++j)
+      if (leg.force_axes[static_cast<std::size_t>(j)])
+        m_.max_force_reference = std::max(m_.max_force_reference, std::abs(ref_C[j]));
     if (position_error > s_.acceptance.path_tolerance) leg_last_outside_ = v.t;
     leg.position_settling_time =
         leg_last_outside_ < 0.0 ? 0.0 : leg_last_outside_ + dt_ - leg.start;
@@ -269,7 +293,10 @@ class RecordingObserver final : public ClosedLoopObserver {
         stacked_(VecX::Zero(6 * n_)),
         scratch_(VecX::Zero(6 * n_)),
         p_oi_(static_cast<std::size_t>(n_), Vec3::Zero()) {
-    result_.samples.reserve(static_cast<std::size_t>(loop.steps() / decimation_ + 2));
+    const auto rows = static_cast<std::size_t>(loop.steps() / decimation_ + 2);
+    result_.samples.reserve(rows);
+    result_.num_arms = n_;
+    result_.arm_samples.reserve(rows * static_cast<std::size_t>(n_));
   }
 
   void onStep(const StepView& v) override {
@@ -285,6 +312,7 @@ class RecordingObserver final : public ClosedLoopObserver {
     row.measured_wrench = v.h_e_measured;
     row.object = v.state->pose;
     row.constraint_error = v.constraint_error;
+    row.object_wrench_commanded = v.out->object_wrench_target;
     row.phase = v.task->phaseCode();
     row.leg = v.task->legIndex();
     row.reference_wrench = rotateSpatial(R_WC_, reference.wrench);
@@ -302,8 +330,11 @@ class RecordingObserver final : public ClosedLoopObserver {
                                                   v.out->arm_wrenches_stacked, scratch_);
       plant_.graspWrenches(grasp_wrenches_);
       for (int i = 0; i < n_; ++i) {
-        stacked_.segment<6>(6 * i) = grasp_wrenches_[static_cast<std::size_t>(i)];
-        p_oi_[static_cast<std::size_t>(i)] = v.state->pose.q * s_.model.arms[i].grasp.p;
+        const auto u = static_cast<std::size_t>(i);
+        stacked_.segment<6>(6 * i) = grasp_wrenches_[u];
+        p_oi_[u] = v.state->pose.q * s_.model.arms[i].grasp.p;
+        result_.arm_samples.push_back({v.out->arm_wrenches[u], grasp_wrenches_[u],
+                                       composePose(v.state->pose, s_.model.arms[u].grasp)});
       }
       row.internal_measured = internalWrenchNorm(p_oi_, stacked_, scratch_);
       metrics_.addInternal(row.internal_commanded, row.internal_measured);
@@ -356,6 +387,8 @@ ClosedLoop::ClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOptio
     plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, *peeling));
   else if (const auto* spring = dynamic_cast<const control::SpringDamperContact*>(contact_.get()))
     plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, *spring));
+  else
+    plant.setInputFunction(bindInputs(controller_, held_disturbance_, model, control::NoContact()));
   const ToolPoint tool = toolPoint(model, state_);
   const Pose tool_W{tool.p_Wt, state_.pose.q * model.object.tool.q};
   Pose tool0_C;
@@ -490,7 +523,7 @@ std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
     std::snprintf(b, sizeof b, "%.4g", v);
     return std::string(b);
   };
-  if (p_C.y() < -1e-9)
+  if (s.environment_type != ContactType::None && p_C.y() < -1e-9)
     w.push_back(
         "simulation.initial_state: the tool starts outside the material side of {C} (^C y = " +
         number(p_C.y()) + " m < 0): no contact until the task moves it there");
@@ -506,6 +539,22 @@ std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
       w.push_back("task.rpy_deg: " + number(a) +
                   " degrees from the tool's initial orientation in {C}");
     has_reference[0] = has_reference[2] = true;
+  } else if (s.task_type == TaskType::Trajectory) {
+    const control::TrajectoryRow& first = s.trajectory.rows.front();
+    const double a = angleDeg(first.orientation, q_C);
+    if (a > 30.0)
+      w.push_back(s.trajectory_file + ": row 0: orientation " + number(a) +
+                  " degrees from the tool's initial orientation in {C}");
+    axes = AxisSelection{};  // the rows' selections replace controller.hic.force_axes
+    const std::vector<control::TrajectoryRow>& rows = s.trajectory.rows;
+    for (std::size_t k = 0; k < rows.size(); ++k)  // the wrench is linear to the next row's
+      for (std::size_t j = 0; j < 6; ++j) {
+        const int i = static_cast<int>(j);
+        axes[j] = axes[j] || rows[k].force_axes[j];
+        if (rows[k].force_axes[j] &&
+            (rows[k].wrench[i] != 0.0 || (k + 1 < rows.size() && rows[k + 1].wrench[i] != 0.0)))
+          has_reference[j] = true;
+      }
   } else {
     std::array<bool, 6> selected = axes;
     for (std::size_t k = 0; k < s.waypoints.segments.size(); ++k) {
@@ -532,8 +581,8 @@ std::vector<std::string> sanityWarnings(const ClosedLoopScenario& s) {
 
 namespace {
 
-/// The checks of a waypoint task: position settling after each switch, force error after
-/// each switch (where a force axis is selected), path error, all in {C}.
+/// The checks of a waypoint or trajectory task: position settling after each switch, force
+/// error after each switch (where a force axis is selected), path error, all in {C}.
 std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const RunResult& r) {
   const AcceptanceParameters& a = s.acceptance;
   const RunMetrics& m = r.metrics;
@@ -541,15 +590,13 @@ std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const R
   auto add = [&](std::string name, double value, double limit, bool pass, std::string what) {
     checks.push_back({std::move(name), value, limit, pass, std::move(what)});
   };
-  double worst_settling = 0.0, worst_force = 0.0, force_scale = 0.0;
+  double worst_settling = 0.0, worst_force = 0.0;
+  const double force_scale = m.max_force_reference;
   bool any_force_axis = false;
   for (const LegMetrics& leg : m.legs) {
     worst_settling = std::max(worst_settling, leg.position_settling_time);
     for (int j = 0; j < 6; ++j)
-      if (leg.force_axes[static_cast<std::size_t>(j)]) {
-        any_force_axis = true;
-        force_scale = std::max(force_scale, std::abs(leg.reference[j]));
-      }
+      if (leg.force_axes[static_cast<std::size_t>(j)]) any_force_axis = true;
     if (leg.samples > 0) worst_force = std::max(worst_force, leg.max_force_error);
   }
   add("position_settling_time", worst_settling, a.settling_time,
@@ -570,7 +617,7 @@ std::vector<AcceptanceCheck> waypointChecks(const ClosedLoopScenario& s, const R
 }  // namespace
 
 std::vector<AcceptanceCheck> acceptanceChecks(const ClosedLoopScenario& s, const RunResult& r) {
-  if (s.task_type == TaskType::Waypoints) return waypointChecks(s, r);
+  if (s.task_type != TaskType::Raster) return waypointChecks(s, r);
   const AcceptanceParameters& a = s.acceptance;
   const RunMetrics& m = r.metrics;
   std::vector<AcceptanceCheck> checks;
