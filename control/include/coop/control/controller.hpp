@@ -29,8 +29,13 @@
 
 namespace coop::control {
 
-enum class LoadDistribution { MoorePenrose, Weighted };
+/// How the object wrench h_o^t is shared among the arms (Eq. 23).
+enum class LoadDistribution {
+  MoorePenrose,  ///< h^d = G^+ h_o^t with the Moore-Penrose pseudo-inverse of the grasp matrix
+  Weighted       ///< the weighted pseudo-inverse with one 6 x 6 SPD weight W_i per arm
+};
 
+/// The centralized controller's parameters (the scenario's `controller` section).
 struct ControllerParameters {
   double rate = 1000.0;           ///< control rate [Hz] (zero-order hold between steps)
   HybridImpedanceParameters hic;  ///< Eq. 4, per axis of {C}
@@ -45,6 +50,7 @@ void validate(const ControllerParameters& parameters, int num_arms);
 
 /// Everything one control step produces (world components unless named _C).
 struct ControllerOutput {
+  /// Zero wrenches and default motions, sized for `num_arms` arms (N).
   explicit ControllerOutput(int num_arms = 0);
 
   double t = 0.0;                                  ///< t_k
@@ -61,20 +67,27 @@ struct ControllerOutput {
   std::vector<Motion> arm_desired;                 ///< x_i^d, xd_i^d, xdd_i^d (Eq. 24 via Eq. 8-10)
 };
 
+/// The centralized force/position controller (Fig. 3-4): one step() per control period runs
+/// steps 1-7 of this header's comment (Eq. 4, 22-26). Holds a copy of the model; every buffer
+/// is sized by the constructor.
 class CentralizedController {
  public:
   /// `model`: the controller's model of the object and grasps (its object mass, inertia, tool
   /// and grasp poses are used; the arm impedances are not). Copied.
+  /// @throws std::invalid_argument as validate(parameters, model.numArms()).
   CentralizedController(const CooperativeModel& model, const ControllerParameters& parameters);
 
   /// Forget the target state: the next step starts it at the measured state.
   void reset();
 
-  /// One control step at t_k with the measured object state and the measured h_e (world, about
-  /// the tool point). Returns the output held until the next step. No heap allocation.
+  /// One control step at t_k [s] (Eq. 4, 22-26): `measured` the object's pose and twist (world,
+  /// at the COM), `h_e_measured` the sensed h_e (6, world, about the tool point), `reference_C`
+  /// the tool's reference in {C}. Returns the output held until the next step. No heap
+  /// allocation.
   const ControllerOutput& step(double t, const ObjectState& measured, const Vec6& h_e_measured,
                                const ToolReference& reference_C);
 
+  /// The last step's output (a default one before the first step).
   const ControllerOutput& output() const { return output_; }
 
   /// The desired object motion at time t in the current period: the constant-acceleration
@@ -91,8 +104,11 @@ class CentralizedController {
     parameters_.hic.force_axis = force_axes;
   }
 
+  /// The control period T = 1 / rate [s].
   double period() const { return period_; }
+  /// The controller's copy of the model.
   const CooperativeModel& model() const { return model_; }
+  /// The parameters, with the force axes of the last setForceAxes().
   const ControllerParameters& parameters() const { return parameters_; }
 
   /// Grasp points p_oi (world, relative to the COM) at the last measured orientation.

@@ -20,6 +20,7 @@
 
 namespace coop::control {
 
+/// The peeling environment's parameters (Eq. 35-36; the scenario's `environment` section).
 struct PeelingEnvironmentParameters {
   Pose surface;                     ///< {C} in {W} (Eq. 35)
   double force_coefficient = 0.0;   ///< A_f [N s/m^2]
@@ -47,6 +48,8 @@ double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_
 class ContactModel {
  public:
   virtual ~ContactModel() = default;
+  /// h_e (6, world, about the tool point) into `h_e` for the tool point's position p_Wt [m]
+  /// and velocity v_Wt [m/s] (3 each, world).
   virtual void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const = 0;
 };
 
@@ -54,6 +57,7 @@ class ContactModel {
 /// derivative evaluation).
 class PeelingEnvironment final : public ContactModel {
  public:
+  /// Copies the parameters (not validated here: see validate()).
   explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
   /// h_e (6, world, about the tool point) for the tool point's position p_Wt and velocity
   /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on. h_e is an output
@@ -61,6 +65,7 @@ class PeelingEnvironment final : public ContactModel {
   /// and a Vec6 returned through memory, or a Vec3 argument stored just before the call, is
   /// read with wider loads than it was stored with, which stalls.
   void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const override;
+  /// The parameters it was built with.
   const PeelingEnvironmentParameters& parameters() const { return parameters_; }
 
  private:
@@ -88,17 +93,21 @@ inline void PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v, Vec6
 }
 
 /// Tangential friction of the compliant surface.
-enum class FrictionLaw { None, Viscous, Coulomb };
+enum class FrictionLaw {
+  None,     ///< no tangential force
+  Viscous,  ///< -b v_t
+  Coulomb   ///< -mu lambda v_t / sqrt(|v_t|^2 + v_s^2) (regularized)
+};
 
 /// A compliant, unilateral surface: the X-Z plane of {C}, material at ^C y > 0 (as the
 /// peeling environment). Penetration d = ^C y_t, its rate d' = ^C v_y.
 struct SpringDamperParameters {
-  double stiffness = 0.0;  ///< k [N/m]
-  double damping = 0.0;    ///< c [N s/m]
-  FrictionLaw friction = FrictionLaw::None;
-  double viscous_friction = 0.0;      ///< b [N s/m] (FrictionLaw::Viscous)
-  double friction_coefficient = 0.0;  ///< mu [-] (FrictionLaw::Coulomb)
-  double slip_velocity = 1e-3;        ///< v_s [m/s], regularization of FrictionLaw::Coulomb
+  double stiffness = 0.0;                    ///< k [N/m]
+  double damping = 0.0;                      ///< c [N s/m]
+  FrictionLaw friction = FrictionLaw::None;  ///< the tangential friction law
+  double viscous_friction = 0.0;             ///< b [N s/m] (FrictionLaw::Viscous)
+  double friction_coefficient = 0.0;         ///< mu [-] (FrictionLaw::Coulomb)
+  double slip_velocity = 1e-3;               ///< v_s [m/s], regularization of FrictionLaw::Coulomb
 };
 
 /// Throws std::invalid_argument naming the key (environment.stiffness ...) when a value is
@@ -113,8 +122,13 @@ void validate(const SpringDamperParameters& parameters);
 /// its negative, world components, about the tool point (no torque).
 class SpringDamperContact final : public ContactModel {
  public:
+  /// `surface`: x_WC, the pose of {C} in {W}; the parameters are copied (not validated here:
+  /// see validate()).
   SpringDamperContact(const Pose& surface, const SpringDamperParameters& parameters);
+  /// The contact law above: h_e (6, world, about the tool point; zero torque) for the tool
+  /// point's position p_Wt [m] and velocity v_Wt [m/s] (3 each, world).
   void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const override;
+  /// The parameters it was built with.
   const SpringDamperParameters& parameters() const { return parameters_; }
 
  private:

@@ -26,7 +26,10 @@ class TaskSupervisor {
   virtual ~TaskSupervisor() = default;
   /// Advance to time t with the tool's pose and twist in {C}. True at a switch event.
   virtual bool update(double t, const Motion& tool_C) = 0;
+  /// The tool's current reference in {C} (pose, twist and acceleration feed-forward for the
+  /// position axes, ^C h_t^d for the force axes), as of the last update().
   virtual const ToolReference& reference() const = 0;
+  /// The current force-axis selection S of Eq. 4, as of the last update().
   virtual const AxisSelection& forceAxes() const = 0;
   /// 0 for the first leg / segment, then 1, 2, ... at each event.
   virtual int legIndex() const = 0;
@@ -36,6 +39,7 @@ class TaskSupervisor {
   virtual int phaseCode() const = 0;
 };
 
+/// The peeling raster's parameters (the scenario's `task` section, type raster), in {C}.
 struct RasterTaskParameters {
   double plunge_duration = 2.0;         ///< [s]
   double depth = 0.01;                  ///< ^C y_t^d [m] (1 cm into the material)
@@ -49,17 +53,21 @@ struct RasterTaskParameters {
 /// Throws std::invalid_argument naming the key for bad parameters.
 void validate(const RasterTaskParameters& parameters);
 
+/// The raster's phases; the values are the trajectory's phase column.
 enum class RasterPhase {
-  Plunge = 0,
-  MinusX = 1,
-  MinusZAfterMinusX = 2,
-  PlusX = 3,
-  MinusZAfterPlusX = 4
+  Plunge = 0,             ///< to the depth, zero tangential force references
+  MinusX = 1,             ///< force leg -X until ^C x_t <= x_min
+  MinusZAfterMinusX = 2,  ///< force leg -Z by z_step, then +X
+  PlusX = 3,              ///< force leg +X until ^C x_t >= x_max
+  MinusZAfterPlusX = 4    ///< force leg -Z by z_step, then -X
 };
 
 /// Short name of a phase: plunge, -x, -z, +x, -z.
 const char* phaseName(RasterPhase phase);
 
+/// The peeling raster of this header's comment: the phase advances on time (the plunge) and on
+/// the measured tool position in {C} (the legs); the position references are ^C y_t^d = depth,
+/// ^C q_t^d = orientation and the initial tool x and z.
 class RasterTaskSupervisor final : public TaskSupervisor {
  public:
   /// `initial_tool_C`: tool pose in {C} at the start; its x and z are the position references
@@ -75,6 +83,7 @@ class RasterTaskSupervisor final : public TaskSupervisor {
 
   const ToolReference& reference() const override { return reference_; }
   const AxisSelection& forceAxes() const override { return force_axes_; }
+  /// The current phase.
   RasterPhase phase() const { return phase_; }
   /// 0 for the plunge, then 1, 2, ... for each leg.
   int legIndex() const override { return leg_index_; }
@@ -99,17 +108,19 @@ class RasterTaskSupervisor final : public TaskSupervisor {
 /// `force_axes` (when set) replaces the selection from the segment's start on (it stays for
 /// later segments that set none).
 struct WaypointSegment {
-  double duration = 1.0;  ///< [s] > 0
-  bool sets_position = true, sets_orientation = true;
-  Vec3 position = Vec3::Zero();         ///< ^C p_t^d at the segment's end [m]
+  double duration = 1.0;         ///< [s] > 0
+  bool sets_position = true;     ///< false: `position` is the previous segment's end position
+  bool sets_orientation = true;  ///< false: `orientation` is the previous segment's end one
+  Vec3 position = Vec3::Zero();  ///< ^C p_t^d at the segment's end [m]
   Quat orientation = Quat::Identity();  ///< ^C q_t^d at the segment's end
   Vec6 wrench = Vec6::Zero();           ///< ^C h_t^d [N, N m]
-  bool sets_force_axes = false;
-  AxisSelection force_axes{};
+  bool sets_force_axes = false;         ///< true: `force_axes` replaces the selection at the start
+  AxisSelection force_axes{};           ///< S of Eq. 4 from this segment on (when sets_force_axes)
 };
 
+/// The waypoint task's parameters (the scenario's `task` section, type waypoints).
 struct WaypointTaskParameters {
-  std::vector<WaypointSegment> segments;
+  std::vector<WaypointSegment> segments;  ///< run in order; at least one
 };
 
 /// Throws std::invalid_argument naming the key (task.segments[k].duration ...).
@@ -127,6 +138,9 @@ std::array<double, 3> quinticTimeLaw(double tau);
 /// segment start after the first is an event.
 class WaypointTaskSupervisor final : public TaskSupervisor {
  public:
+  /// Starts segment 0 at time t0 [s] from the tool pose `initial_tool_C` in {C}, with the
+  /// selection `initial_force_axes` until a segment sets one. Copies the parameters.
+  /// @throws std::invalid_argument as validate(parameters).
   WaypointTaskSupervisor(const WaypointTaskParameters& parameters, double t0,
                          const Pose& initial_tool_C, const AxisSelection& initial_force_axes);
 

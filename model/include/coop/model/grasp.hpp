@@ -14,9 +14,9 @@
 
 namespace coop {
 
-using MatX = Eigen::MatrixXd;
-using VecX = Eigen::VectorXd;
-using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+using MatX = Eigen::MatrixXd;                            ///< a dynamic matrix (e.g. G^+, 6N x 6)
+using VecX = Eigen::VectorXd;                            ///< a dynamic vector (e.g. stacked h, 6N)
+using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< 6 x 6N: the grasp matrix G (Eq. 12)
 
 /// Eq. 8-10: motion of end-effector frame {X_i} rigidly grasped at ^O x_i (pose of {X_i} in
 /// {O}) from the object's motion (pose, twist, acceleration of {O} in {W}).

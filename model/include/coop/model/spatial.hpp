@@ -18,12 +18,12 @@
 
 namespace coop {
 
-using Vec3 = Eigen::Vector3d;
-using Vec4 = Eigen::Vector4d;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat3 = Eigen::Matrix3d;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Quat = Eigen::Quaterniond;
+using Vec3 = Eigen::Vector3d;              ///< a 3-vector: position, velocity, force, ...
+using Vec4 = Eigen::Vector4d;              ///< a 4-vector: a quaternion in file order [w, x, y, z]
+using Vec6 = Eigen::Matrix<double, 6, 1>;  ///< a spatial vector: twist [v; w], wrench [f; tau]
+using Mat3 = Eigen::Matrix3d;              ///< a 3 x 3 matrix: rotation, inertia, gain
+using Mat6 = Eigen::Matrix<double, 6, 6>;  ///< a 6 x 6 matrix: H, C, D, K of Eq. 13, gains
+using Quat = Eigen::Quaterniond;           ///< a unit quaternion (Eigen stores x, y, z, w)
 
 /// Pose x_AB = [p_AB; q_AB] of frame {B} in frame {A}: origin position (3, in {A}) and
 /// orientation (unit quaternion, R_AB maps {B} components to {A} components).
@@ -51,6 +51,7 @@ inline Mat3 skew(const Vec3& a) {
 inline Quat quatFromWxyz(double w, double x, double y, double z) {
   return Quat(w, x, y, z);
 }
+/// Quaternion from a 4-vector in file order [w, x, y, z] (no normalization).
 inline Quat quatFromWxyz(const Vec4& wxyz) {
   return Quat(wxyz[0], wxyz[1], wxyz[2], wxyz[3]);
 }

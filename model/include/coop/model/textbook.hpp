@@ -123,6 +123,7 @@ struct Equation13Terms {
   Vec6 tool_wrench_on_com;  ///< J_e^T h_e
   Vec6 pose_error;          ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
 };
+/// Every term of Eq. 13 (Eq. 14-21, h_g, J_e^T h_e, the pose error) at `state` and `input`.
 Equation13Terms equation13Terms(const CooperativeModel& model, const ObjectState& state,
                                 const CooperativeInput& input);
 
@@ -143,6 +144,7 @@ struct Dynamics {
   std::vector<Vec6> grasp_wrenches;    ///< h_i (Eq. 38), N of them, about grasp point i
   std::vector<Vec6> impedance_forces;  ///< F_i (Eq. 7)
 };
+/// Eq. 13 and Eq. 38 at `state` and `input` (see Dynamics).
 Dynamics forwardDynamics(const CooperativeModel& model, const ObjectState& state,
                          const CooperativeInput& input);
 

@@ -26,9 +26,10 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
 /// The paper's figures: number, file name, caption.
 struct FigureSpec {
   int number;           ///< the paper's figure number
-  std::string file;     ///< the image file written, e.g. fig6_path.png
+  std::string file;     ///< the image file written, e.g. figure07.svg
   std::string caption;  ///< what it shows
 };
+/// The figures `coop simulate` draws (Fig. 7-14 of the paper), in order.
 const std::vector<FigureSpec>& paperFigures();
 
 /// Writes every figure of paperFigures() into `directory` from the CSV at `csv_path` with

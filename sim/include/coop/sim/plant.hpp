@@ -14,21 +14,32 @@
 
 namespace coop::sim {
 
-enum class PlantKind { Reduced, Reference };
+/// Which plant the closed loop integrates.
+enum class PlantKind {
+  Reduced,   ///< the reduced model, Eq. 13 (ReducedPlant)
+  Reference  ///< the Simbody closed-chain reference (coop::ReferenceSimulator)
+};
 
 /// "reduced" / "reference".
 const char* plantName(PlantKind kind);
 
+/// A plant: the object and the arms' impedance-controlled end effectors, integrated in time
+/// under inputs (CooperativeInput) from an InputFunction evaluated at every derivative
+/// evaluation.
 class Plant {
  public:
   virtual ~Plant() = default;
+  /// Which plant this is.
   virtual PlantKind kind() const = 0;
+  /// The inputs as a function of (t, object state); may be replaced between advanceTo calls.
   virtual void setInputFunction(InputFunction inputs) = 0;
   /// Starts at t0 with the object at `state` (needs the input function).
   virtual void initialize(double t0, const ObjectState& state) = 0;
   /// Integrates to t >= the current time. Throws std::runtime_error when it cannot.
   virtual void advanceTo(double t) = 0;
+  /// The current time [s].
   virtual double time() const = 0;
+  /// The object's current pose and twist (world, at the COM).
   virtual ObjectState objectState() const = 0;
   /// Weld constraint error (m / rad, and their rates); 0 for the reduced model, whose grasp is
   /// exact by construction.
@@ -53,10 +64,10 @@ const char* stepperName(ReducedStepper stepper);
 
 /// Integrator settings of the reduced plant.
 struct ReducedPlantOptions {
-  double absolute_tolerance = 1e-10;
-  double relative_tolerance = 1e-10;
-  double initial_step = 1e-4;  ///< first trial step [s]; later periods reuse the last one
-  ReducedStepper stepper = ReducedStepper::Dopri5;
+  double absolute_tolerance = 1e-10;  ///< odeint's absolute error tolerance per state entry (> 0)
+  double relative_tolerance = 1e-10;  ///< odeint's relative error tolerance per state entry (> 0)
+  double initial_step = 1e-4;         ///< first trial step [s]; later periods reuse the last one
+  ReducedStepper stepper = ReducedStepper::Dopri5;  ///< the Runge-Kutta pair
 };
 
 /// Eq. 13 (coop::forwardAccelerationMatrixFree) integrated with an error-controlled Boost.Odeint
@@ -65,6 +76,9 @@ struct ReducedPlantOptions {
 /// No heap allocation while integrating.
 class ReducedPlant final : public Plant {
  public:
+  /// Copies the model. Throws std::invalid_argument when a tolerance or the initial step is
+  /// not positive.
+  /// @pre `model` was validated by makeCooperativeModel.
   ReducedPlant(const CooperativeModel& model, const ReducedPlantOptions& options);
   ~ReducedPlant() override;
 
@@ -80,6 +94,7 @@ class ReducedPlant final : public Plant {
   /// Derivative evaluations since initialize (a cost measure).
   long evaluations() const { return evaluations_; }
 
+  /// The integrator's state [p_o (3, world), q_o (w, x, y, z), v_o, w_o (3 each, world)].
   using StateVector = std::array<double, 13>;
   /// d/dt of the state at (t, x): calls the input function and forwardAccelerationMatrixFree.
   void derivative(const StateVector& x, StateVector& dxdt, double t);
@@ -101,9 +116,9 @@ class ReducedPlant final : public Plant {
 
 /// Integrator settings of the reference plant (passed to coop::ReferenceSimulator).
 struct ReferencePlantOptions {
-  double accuracy = 1e-10;
-  double constraint_tolerance = 1e-12;
-  ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;
+  double accuracy = 1e-10;              ///< Simbody setAccuracy: relative local error per step
+  double constraint_tolerance = 1e-12;  ///< Simbody setConstraintTolerance (projection target)
+  ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;  ///< Simbody integrator
   bool project_every_step = true;  ///< false: project only when the weld error needs it
 };
 

@@ -11,12 +11,18 @@
 
 namespace coop::study {
 
+/// What collectSweep found and wrote.
 struct CollectSummary {
-  std::size_t runs = 0, finished = 0, succeeded = 0, missing = 0;
+  std::size_t runs = 0;            ///< planned runs
+  std::size_t finished = 0;        ///< runs with a summary.json
+  std::size_t succeeded = 0;       ///< finished runs whose success entries all hold
+  std::size_t missing = 0;         ///< runs without a summary.json
   std::vector<std::string> files;  ///< written, relative to DIR
 };
 
-/// Merges the finished runs of DIR (missing runs are rows with status `missing`).
+/// Merges the finished runs of DIR (missing runs are rows with status `missing`). Throws
+/// io::InputError naming the file for a run directory that does not match its plan or a
+/// summary.json that is not the planned run's.
 CollectSummary collectSweep(const std::string& directory);
 
 }  // namespace coop::study

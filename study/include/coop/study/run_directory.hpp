@@ -23,15 +23,17 @@ namespace coop::study {
 
 /// A run directory's plan, read back.
 struct Plan {
-  std::string directory;
-  std::string sweep_sha256, base_sha256;
+  std::string directory;             ///< DIR, as given
+  std::string sweep_sha256;          ///< of the sweep file's bytes
+  std::string base_sha256;           ///< of the base scenario's bytes
   std::vector<std::string> columns;  ///< the parameter columns
+  /// One planned run.
   struct Row {
-    std::size_t index = 0;
-    std::string sha256;
-    std::vector<std::string> parameters;
+    std::size_t index = 0;                ///< the run's index
+    std::string sha256;                   ///< of the derived scenario's YAML text
+    std::vector<std::string> parameters;  ///< its parameter values, in `columns` order
   };
-  std::vector<Row> rows;
+  std::vector<Row> rows;  ///< one per run, by index
 };
 
 /// The plan file's text for `sweep` (every run derived).
@@ -39,35 +41,44 @@ std::string planText(const Sweep& sweep);
 
 /// `coop sweep plan`: validates the sweep and writes DIR (created). A DIR planned from the same
 /// sweep file and base is left as it is (returns false); one from another sweep is refused
-/// (io::InputError naming DIR/plan.tsv). Returns true when the plan was written.
+/// (io::InputError naming DIR/plan.tsv). Returns true when the plan was written; `runs` is set
+/// to the sweep's run count either way.
 bool planSweep(const std::string& sweep_path, const std::string& directory, std::size_t& runs);
 
-/// Opens a planned run directory: the sweep copy with its base copy, checked against the plan's
-/// sha256s (io::InputError naming the file when they differ).
+/// A planned run directory, opened.
 struct RunDirectory {
-  Sweep sweep;
-  Plan plan;
+  Sweep sweep;  ///< DIR/sweep.yaml with DIR/base.yaml as its base
+  Plan plan;    ///< DIR/plan.tsv
 };
+/// Opens a planned run directory: the sweep copy with its base copy, checked against the plan's
+/// sha256s, run count and parameter columns (io::InputError naming the file when they differ).
+/// `check_runs` as loadSweep's (every derived scenario checked).
 RunDirectory openRunDirectory(const std::string& directory, bool check_runs = false);
 
 /// `--shard I/N`: the runs whose index is I modulo N.
 struct Shard {
-  std::size_t index = 0, count = 1;
+  std::size_t index = 0;  ///< I
+  std::size_t count = 1;  ///< N
 };
 /// Parses I/N (0 <= I < N); io::InputError naming `option` otherwise.
 Shard parseShard(const std::string& text, const std::string& option);
 
 /// What `coop sweep run` did, and what its parts cost (seconds summed over the runs).
 struct RunStatistics {
-  std::size_t shard_runs = 0, skipped = 0, ran = 0, succeeded = 0;
+  std::size_t shard_runs = 0;     ///< runs of the shard
+  std::size_t skipped = 0;        ///< of those, already finished (a summary.json exists)
+  std::size_t ran = 0;            ///< run now
+  std::size_t succeeded = 0;      ///< of those, the ones whose success entries all hold
   double open_seconds = 0.0;      ///< reading and checking the run directory
   double derive_seconds = 0.0;    ///< overrides, YAML text, sha256, scenario readers
   double simulate_seconds = 0.0;  ///< the closed loop
   double write_seconds = 0.0;     ///< summary.json (and trajectory.csv)
-  double wall_seconds = 0.0;
+  double wall_seconds = 0.0;      ///< the whole call, wall clock
 };
 
-/// `coop sweep run`: executes the shard's unfinished runs with `jobs` worker threads.
+/// `coop sweep run`: executes the shard's unfinished runs with `jobs` worker threads (at least
+/// one). A run whose plant fails is a result (a summary saying why); io::InputError for a run
+/// directory that does not match its plan.
 RunStatistics runSweep(const std::string& directory, unsigned jobs, Shard shard);
 
 /// The path of run `index`'s folder below DIR/runs.

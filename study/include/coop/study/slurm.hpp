@@ -10,6 +10,7 @@
 
 namespace coop::study {
 
+/// The job scripts' settings (`coop sweep slurm` options).
 struct SlurmOptions {
   std::size_t array_size = 16;  ///< K (capped at the number of runs)
   std::string partition;        ///< empty: the cluster's default

@@ -41,23 +41,35 @@ namespace coop::study {
 
 /// One step of a key path: a map entry (name) or a list entry (index).
 struct KeyStep {
-  std::string name;  ///< empty for a list index
-  std::size_t index = 0;
+  std::string name;       ///< empty for a list index
+  std::size_t index = 0;  ///< the list index (when name is empty)
 };
 
 /// Parses `a.b[1].c`; returns an empty list when the text is not a key path.
 std::vector<KeyStep> parseKeyPath(const std::string& path);
 
-enum class Change { Set, Add, Relative };
-enum class Distribution { None, Uniform, Normal, LogUniform };
+/// How an axis value changes the base scenario's value at the key (`change:`).
+enum class Change {
+  Set,      ///< replaces it
+  Add,      ///< is added to it
+  Relative  ///< multiplies it
+};
+/// How a random axis draws (`uniform`, `normal`, `log_uniform`); None for a grid axis.
+enum class Distribution {
+  None,       ///< a grid (values)
+  Uniform,    ///< uniform on (a, b)
+  Normal,     ///< normal with mean a and standard deviation b
+  LogUniform  ///< exp of uniform on (log a, log b)
+};
 
 /// One swept key.
 struct Axis {
-  std::string key;            ///< scenario key path
-  std::vector<KeyStep> path;  ///< parsed key
-  Change change = Change::Set;
+  std::string key;                                 ///< scenario key path
+  std::vector<KeyStep> path;                       ///< parsed key
+  Change change = Change::Set;                     ///< how a value applies
   Distribution distribution = Distribution::None;  ///< None: a grid
-  double a = 0.0, b = 0.0;                         ///< low/high or mean/sd
+  double a = 0.0;                                  ///< low, or the mean (Normal)
+  double b = 0.0;                                  ///< high, or the standard deviation (Normal)
   std::vector<YAML::Node> values;  ///< grid values (numbers, lists of numbers, or any node for set)
   std::size_t components = 1;      ///< numbers at the key (a list: its entries)
   bool logarithmic = false;        ///< log_grid or log_uniform (the report's scale)
@@ -66,31 +78,32 @@ struct Axis {
 
 /// A fixed change of the sweep's `set` section.
 struct FixedChange {
-  std::string key;
-  std::vector<KeyStep> path;
-  YAML::Node value;
+  std::string key;            ///< scenario key path
+  std::vector<KeyStep> path;  ///< parsed key
+  YAML::Node value;           ///< the value set there
 };
 
 /// A parsed, validated sweep file.
 struct Sweep {
-  std::string path;       ///< the sweep file, as given
-  std::string text;       ///< its bytes
-  std::string sha256;     ///< of `text`
-  std::string base_path;  ///< the base scenario's file (resolved against the sweep's folder)
-  std::string base_text;  ///< its bytes
-  std::string base_sha256;
-  io::YamlValue base{YAML::Node(), "", ""};  ///< the parsed base scenario
-  sim::PlantKind plant = sim::PlantKind::Reduced;
-  double duration = 0.0;  ///< <= 0: the scenario's
-  std::uint64_t seed = 1;
-  std::size_t samples = 1;
-  bool trajectory = false;
-  std::vector<FixedChange> fixed;
-  std::vector<Axis> axes;
-  std::vector<std::string> metrics;
-  std::vector<std::string> success;
-  std::size_t grid_points = 1;  ///< product of the grid sizes
+  std::string path;         ///< the sweep file, as given
+  std::string text;         ///< its bytes
+  std::string sha256;       ///< of `text`
+  std::string base_path;    ///< the base scenario's file (resolved against the sweep's folder)
+  std::string base_text;    ///< its bytes
+  std::string base_sha256;  ///< of `base_text`
+  io::YamlValue base{YAML::Node(), "", ""};        ///< the parsed base scenario
+  sim::PlantKind plant = sim::PlantKind::Reduced;  ///< `plant:` the runs' plant
+  double duration = 0.0;                           ///< [s] per run; <= 0: the scenario's
+  std::uint64_t seed = 1;                          ///< `seed:` of the random draws
+  std::size_t samples = 1;                         ///< `samples:` random draws per grid point
+  bool trajectory = false;                         ///< `trajectory:` keep each run's trajectory.csv
+  std::vector<FixedChange> fixed;                  ///< `set:`, applied before the axes
+  std::vector<Axis> axes;                          ///< `axes:`, in order (the first outermost)
+  std::vector<std::string> metrics;  ///< `metrics:` summary.json key paths kept per run
+  std::vector<std::string> success;  ///< `success:` booleans that must all hold
+  std::size_t grid_points = 1;       ///< product of the grid sizes
 
+  /// The number of runs: grid points times samples.
   std::size_t runCount() const { return grid_points * samples; }
 };
 
@@ -103,11 +116,11 @@ Sweep loadSweep(const std::string& path, const std::string& base_override = "",
 /// One run of a sweep: its parameter values (one node per axis: a number, a list, or the given
 /// node) and the derived scenario.
 struct RunSpec {
-  std::size_t index = 0;
-  std::vector<YAML::Node> parameters;
-  YAML::Node document;  ///< the derived scenario
-  std::string text;     ///< its YAML text (what the hash is of)
-  std::string sha256;
+  std::size_t index = 0;               ///< the run's index
+  std::vector<YAML::Node> parameters;  ///< one per axis
+  YAML::Node document;                 ///< the derived scenario
+  std::string text;                    ///< its YAML text (what the hash is of)
+  std::string sha256;                  ///< of `text`
 };
 
 /// The run `index` (< runCount()) of the sweep.

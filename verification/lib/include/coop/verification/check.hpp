@@ -22,22 +22,27 @@ namespace coop::verification {
 
 /// One curve (or one histogram) of a figure.
 struct FigureSeries {
-  std::string label;
-  std::vector<double> x;
-  std::vector<double> y;
+  std::string label;      ///< the legend entry
+  std::vector<double> x;  ///< abscissae (histogram: bin centres)
+  std::vector<double> y;  ///< ordinates, as many as x (histogram: counts)
 };
 
 /// Figure data; the report renders it with gnuplot to SVG.
 struct Figure {
-  enum class Kind { Lines, Points, Histogram };
-  std::string id;  ///< file-name safe, unique within a report
-  std::string title;
-  std::string x_label;
-  std::string y_label;
-  Kind kind = Kind::Lines;
-  bool log_y = false;  ///< logarithmic y axis (only positive values are drawn)
-  std::vector<FigureSeries> series;
-  std::string caption;
+  /// How the series are drawn.
+  enum class Kind {
+    Lines,     ///< polylines
+    Points,    ///< markers
+    Histogram  ///< bars at the bin centres
+  };
+  std::string id;                    ///< file-name safe, unique within a report
+  std::string title;                 ///< the figure's heading
+  std::string x_label;               ///< the x axis's label (units included)
+  std::string y_label;               ///< the y axis's label (units included)
+  Kind kind = Kind::Lines;           ///< how the series are drawn
+  bool log_y = false;                ///< logarithmic y axis (only positive values are drawn)
+  std::vector<FigureSeries> series;  ///< the curves, drawn in order
+  std::string caption;               ///< text below the figure
   /// A figure another part already rendered (e.g. `coop simulate`'s Fig. 7-14): its SVG text,
   /// inlined as it is (series are then ignored).
   std::string svg;
@@ -55,22 +60,22 @@ FigureSeries thinned(const FigureSeries& series, std::size_t max_points = 1500);
 
 /// One extra row of a check's table: a quantity and its value (as text, units included).
 struct ResultRow {
-  std::string quantity;
-  std::string value;
+  std::string quantity;  ///< what the row states
+  std::string value;     ///< its value, as text with units
 };
 
 /// The outcome of one check.
 struct CheckResult {
-  std::string name;      ///< short identifier, e.g. "reduced_vs_newton_euler"
-  std::string title;     ///< one line for humans
-  std::string compared;  ///< what was compared with what
-  std::string metric;    ///< what the error measures
-  std::string unit;      ///< the unit of tolerance and worst_error ("" = relative, 1)
-  double tolerance = 0.0;
+  std::string name;          ///< short identifier, e.g. "reduced_vs_newton_euler"
+  std::string title;         ///< one line for humans
+  std::string compared;      ///< what was compared with what
+  std::string metric;        ///< what the error measures
+  std::string unit;          ///< the unit of tolerance and worst_error ("" = relative, 1)
+  double tolerance = 0.0;    ///< the largest error that passes (unit `unit`)
   double worst_error = 0.0;  ///< the largest measured error (same metric as the tolerance)
   std::string worst_at;      ///< where the worst error occurred
-  long samples = 0;
-  bool passed = false;
+  long samples = 0;          ///< how many comparisons were made
+  bool passed = false;       ///< the verdict (judge() for a judged check)
   /// An informational row (reported as INFO, not judged): `passed` then only says that the
   /// measurement itself ran (e.g. the closed loop with noise, whose RMS errors are reported).
   bool informational = false;
@@ -81,16 +86,17 @@ struct CheckResult {
   bool changed_input = false;
   /// The system checked: the scenario file (empty: the built-in systems).
   std::string system;
-  double seconds = 0.0;  ///< wall time, set by the runner
-  std::vector<ResultRow> rows;
-  std::vector<Figure> figures;
-  std::vector<PrintedEquationResult> printed_equations;
-  std::vector<std::string> notes;
+  double seconds = 0.0;                                  ///< wall time, set by the runner
+  std::vector<ResultRow> rows;                           ///< extra rows of the check's table
+  std::vector<Figure> figures;                           ///< figures of the check's section
+  std::vector<PrintedEquationResult> printed_equations;  ///< the paper's printed equations judged
+  std::vector<std::string> notes;                        ///< remarks, one paragraph each
 
   /// passed = (worst_error <= tolerance) and worst_error is finite.
   void judge();
   /// "pass", "fail", "info", "not_applicable" or "changed".
   std::string verdict() const;
+  /// Appends a row to `rows`.
   void addRow(const std::string& quantity, const std::string& value) {
     rows.push_back({quantity, value});
   }
@@ -108,16 +114,19 @@ struct CheckContext {
   std::uint64_t seedFor(const std::string& name) const;
 };
 
+/// A registered check: its name, its title and the function that runs it.
 struct Check {
-  std::string name;
-  std::string title;
-  std::function<CheckResult(const CheckContext&)> run;
+  std::string name;   ///< short identifier (the default of CheckResult::name)
+  std::string title;  ///< one line for humans (the default of CheckResult::title)
+  std::function<CheckResult(const CheckContext&)> run;  ///< runs the check
 };
 
 /// An ordered list of checks.
 class CheckRegistry {
  public:
+  /// Appends a check (run after those added before it).
   void add(Check check);
+  /// The checks, in order.
   const std::vector<Check>& checks() const { return checks_; }
   /// Only the checks whose names contain one of `filters` (all when `filters` is empty).
   CheckRegistry filtered(const std::vector<std::string>& filters) const;
@@ -131,37 +140,41 @@ CheckRegistry builtinChecks();
 
 /// Facts about the run, for the report's summary.
 struct RunMetadata {
-  std::string date_utc;
-  std::string machine;    ///< uname: system, release, architecture, host
-  std::string cpu_model;  ///< /proc/cpuinfo "model name", and the number of CPUs
-  std::string build_type;
-  std::string git_revision;
-  std::string command;
-  std::uint64_t seed = 0;
-  bool quick = false;
-  double seconds = 0.0;
+  std::string date_utc;      ///< when the run started: "YYYY-MM-DD HH:MM:SS UTC"
+  std::string machine;       ///< uname: system, release, architecture, host
+  std::string cpu_model;     ///< /proc/cpuinfo "model name", and the number of CPUs
+  std::string build_type;    ///< CMAKE_BUILD_TYPE of the build
+  std::string git_revision;  ///< the source revision (see collectRunMetadata)
+  std::string command;       ///< the command line run
+  std::uint64_t seed = 0;    ///< CheckContext::seed
+  bool quick = false;        ///< CheckContext::quick
+  double seconds = 0.0;      ///< wall time of the whole run (set by the caller)
 };
 
-/// Date, machine, CPU, build type (compile time), git revision (run time, else compile time,
-/// else "unknown").
+/// Date, machine, CPU, build type (compile time), git revision (the build tree's configure
+/// time, else "unknown"), `command`, and the seed and quick flag of `context`; `seconds` is
+/// left 0.
 RunMetadata collectRunMetadata(const CheckContext& context, const std::string& command);
 
 /// A user's system in the report: the scenario file, its SHA-256, N and the checks run on it.
 struct SystemSummary {
-  std::string path;
-  std::string sha256;
-  int arms = 0;
-  std::string checks_run;
+  std::string path;        ///< the scenario file, as given
+  std::string sha256;      ///< of its bytes
+  int arms = 0;            ///< N
+  std::string checks_run;  ///< the names of the checks run on it, comma separated
 };
 
+/// A whole `coop verify` run: what the report writers (report.hpp) render.
 struct VerificationRun {
-  RunMetadata metadata;
+  RunMetadata metadata;                ///< facts about the run
   std::vector<SystemSummary> systems;  ///< empty: the built-in systems only
-  std::vector<CheckResult> results;
+  std::vector<CheckResult> results;    ///< in the registry's order
   /// Printed-equation records read from other suites' JSON files (source: the file).
   std::vector<std::pair<std::string, PrintedEquationResult>> external_printed_equations;
 
+  /// True when every result passed (failedChecks() is empty).
   bool allPassed() const;
+  /// The names of the results that did not pass, in order.
   std::vector<std::string> failedChecks() const;
 };
 

@@ -8,12 +8,12 @@
 namespace coop::verification {
 
 /// The data directory (the one holding fixtures/): $COOP_DATA_DIR when set, else the first of
-/// <exe dir>/share/coop and <exe dir>/../share/coop that holds fixtures/ (exe dir: the
+/// `<exe dir>/share/coop` and `<exe dir>/../share/coop` that holds fixtures/ (exe dir: the
 /// directory of /proc/self/exe). Throws coop::io::InputError naming the places looked at when
 /// there is none.
 std::string dataDirectory();
 
-/// <dataDirectory()>/fixtures/<relative>.
+/// `<dataDirectory()>/fixtures/<relative>`.
 std::string fixturePath(const std::string& relative);
 
 }  // namespace coop::verification

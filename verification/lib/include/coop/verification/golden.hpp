@@ -48,33 +48,33 @@ std::string defaultGoldenDirectory();
 
 /// One column of a golden CSV.
 struct GoldenColumn {
-  std::string name;
-  std::string unit;
-  std::string group;
+  std::string name;        ///< the CSV header's column name
+  std::string unit;        ///< its unit ("s", "m", "1", "m/s", "rad/s", "N", "N m")
+  std::string group;       ///< goldenColumnGroup(unit)
   double tolerance = 0.0;  ///< absolute, the case's tolerance of the group
 };
 
 /// One golden trajectory: rows of numbers, the first column is the time t [s].
 struct GoldenTrajectory {
-  std::string name;  ///< case name; the CSV is <name>.csv
-  std::vector<GoldenColumn> columns;
-  std::vector<std::vector<double>> rows;
+  std::string name;                       ///< case name; the CSV is `<name>.csv`
+  std::vector<GoldenColumn> columns;      ///< the CSV's columns, time first
+  std::vector<std::vector<double>> rows;  ///< one value per column each, by time
 };
 
 /// How one case is made (its manifest entry without the columns).
 struct GoldenCase {
-  std::string name;
-  std::string description;
+  std::string name;                 ///< unique within the set; the CSV's stem
+  std::string description;          ///< one line for humans
   std::string kind;                 ///< "scenario" or "smooth_input"
   std::string scenario;             ///< scenario: path relative to the manifest's directory
   std::string scenario_sha256;      ///< scenario: SHA-256 of the file when recorded
   std::string plant = "reference";  ///< scenario: "reference" or "reduced"
   double duration = 0.0;            ///< [s]
   double rate = 0.0;                ///< rows per second [Hz]
-  GoldenTolerances tolerances = goldenDefaultTolerances();
-  std::string command;                ///< the command that recorded it
-  std::string revision;               ///< git revision of the recording build
-  std::string date;                   ///< UTC
+  GoldenTolerances tolerances = goldenDefaultTolerances();  ///< per column group
+  std::string command;                                      ///< the command that recorded it
+  std::string revision;                                     ///< git revision of the recording build
+  std::string date;                                         ///< UTC
   nlohmann::ordered_json definition;  ///< smooth_input: model, initial_state, input, accuracy
 };
 
@@ -84,11 +84,11 @@ std::vector<GoldenCase> generateGoldenCases(const std::string& directory);
 
 /// Options of `coop golden record`.
 struct GoldenRecordOptions {
-  std::string name;        ///< default: the scenario file's stem
-  double duration = -1.0;  ///< < 0: the scenario's duration
-  double rate = 10.0;      ///< must divide the scenario's output rate
-  std::string plant = "reference";
-  GoldenTolerances tolerances = goldenDefaultTolerances();
+  std::string name;                 ///< default: the scenario file's stem
+  double duration = -1.0;           ///< < 0: the scenario's duration
+  double rate = 10.0;               ///< must divide the scenario's output rate
+  std::string plant = "reference";  ///< "reference" or "reduced"
+  GoldenTolerances tolerances = goldenDefaultTolerances();  ///< per column group
 };
 
 /// A scenario case for `scenario_path` (as the user gave it) stored in `directory`: checks the
@@ -104,11 +104,11 @@ GoldenTrajectory simulateGoldenCase(const GoldenCase& golden_case, const std::st
 
 /// What is stored in a golden directory.
 struct GoldenSet {
-  std::vector<GoldenCase> cases;
+  std::vector<GoldenCase> cases;               ///< manifest.json's entries, in order
   std::vector<GoldenTrajectory> trajectories;  ///< same order as cases
 };
 
-/// Reads <dir>/manifest.json and every CSV it names, checking the headers and every row. Throws
+/// Reads `<dir>/manifest.json` and every CSV it names, checking the headers and every row. Throws
 /// coop::io::InputError naming the file and the reason when something is missing or malformed.
 GoldenSet readGoldenSet(const std::string& directory);
 
@@ -123,14 +123,15 @@ bool putGoldenCase(GoldenSet& set, const GoldenCase& golden_case,
 
 /// Largest difference of one column between a stored and a fresh trajectory.
 struct GoldenColumnDifference {
-  std::string file;
-  std::string column;
-  std::string unit;
-  double max_difference = 0.0;
-  double at_time = 0.0;
-  double tolerance = 0.0;
+  std::string file;                ///< the stored CSV's file name
+  std::string column;              ///< the column's name
+  std::string unit;                ///< the column's unit
+  double max_difference = 0.0;     ///< max |stored - fresh| (+infinity: missing rows or columns)
+  double at_time = 0.0;            ///< the time of that row [s]
+  double tolerance = 0.0;          ///< the column's absolute tolerance
   double first_above_time = -1.0;  ///< first time above tolerance (< 0: never)
-  bool passed() const { return max_difference <= tolerance; }  // false for NaN
+  /// max_difference <= tolerance (false for NaN).
+  bool passed() const { return max_difference <= tolerance; }
 };
 
 /// Compares the rows of `fresh` with those of `stored` at the same times (the rows of `stored`
@@ -140,12 +141,17 @@ std::vector<GoldenColumnDifference> compareGoldenTrajectories(const GoldenTrajec
 
 /// The outcome of re-running one stored case.
 struct GoldenCaseOutcome {
-  enum class Status { Pass, Regression, ScenarioChanged };
-  std::string name;
-  Status status = Status::Pass;
-  std::string current_sha256;  ///< scenario cases: of the file now
-  long rows = 0;               ///< rows compared
-  std::vector<GoldenColumnDifference> differences;
+  /// The verdict.
+  enum class Status {
+    Pass,            ///< every column within its tolerance
+    Regression,      ///< a column above its tolerance (or missing rows or columns)
+    ScenarioChanged  ///< the scenario file's SHA-256 differs from the recorded one: not run
+  };
+  std::string name;                                 ///< the case's name
+  Status status = Status::Pass;                     ///< the verdict
+  std::string current_sha256;                       ///< scenario cases: of the file now
+  long rows = 0;                                    ///< rows of the fresh trajectory
+  std::vector<GoldenColumnDifference> differences;  ///< one per stored column
   /// The worst column difference as a fraction of its tolerance.
   double worstFraction() const;
   /// "column at t = T s" of the first row above tolerance ("" when none).

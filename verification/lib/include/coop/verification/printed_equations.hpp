@@ -16,19 +16,22 @@ namespace coop::verification {
 
 /// One condition of a verdict: value <= limit (at_most) or value >= limit.
 struct PrintedCriterion {
-  std::string what;
-  double value = 0.0;
-  double limit = 0.0;
-  bool at_most = true;
-  bool passed() const { return at_most ? value <= limit : value >= limit; }  // false for NaN
+  std::string what;     ///< what `value` measures
+  double value = 0.0;   ///< the measured value
+  double limit = 0.0;   ///< its bound
+  bool at_most = true;  ///< true: value <= limit passes; false: value >= limit passes
+  /// Whether the condition holds (false for NaN).
+  bool passed() const { return at_most ? value <= limit : value >= limit; }
 };
 
+/// One adjudication: the record (report and JSON) and the criteria of its verdict.
 struct PrintedEquationAdjudication {
-  PrintedEquationResult record;
-  std::string file_name;  ///< the JSON record's name (printed_*.json)
+  PrintedEquationResult record;  ///< the printed and the holding form with their errors
+  std::string file_name;         ///< the JSON record's name (printed_*.json)
   /// The verdict: the form that holds holds (error small), the print fails where it is wrong
   /// (error large) or holds where it is right, and the auxiliary facts of `record.details`.
   std::vector<PrintedCriterion> criteria;
+  /// True when there are criteria and every one passes.
   bool passed() const;
 };
 

@@ -20,7 +20,7 @@ inline std::string resultsDirectory() {
   return (dir != nullptr && dir[0] != '\0') ? std::string(dir) : std::string(".");
 }
 
-/// Writes `result` to <results dir>/<file_name> (temporary name, then rename, so a reader never
+/// Writes `result` to `<results dir>/<file_name>` (temporary name, then rename, so a reader never
 /// sees half a file), creating the directory if needed. Throws std::runtime_error when the file
 /// cannot be written.
 inline void writeResult(const std::string& file_name, const nlohmann::json& result) {
@@ -42,16 +42,17 @@ inline void writeResult(const std::string& file_name, const nlohmann::json& resu
 /// One printed-equation adjudication (design §4): the printed form and the form that holds,
 /// each with its measured error against the truth (the reference, or finite differences).
 struct PrintedEquationResult {
-  std::string equation;      ///< "Eq. 6"
-  std::string spot;          ///< what is suspect
-  std::string printed_form;  ///< the form as printed (and the reading evaluated)
-  std::string holding_form;  ///< the form that holds
-  double printed_error = 0.0;
-  double holding_error = 0.0;
-  long samples = 0;
-  std::string metric;  ///< what the errors measure, against what
-  nlohmann::json details = nlohmann::json::object();
+  std::string equation;        ///< "Eq. 6"
+  std::string spot;            ///< what is suspect
+  std::string printed_form;    ///< the form as printed (and the reading evaluated)
+  std::string holding_form;    ///< the form that holds
+  double printed_error = 0.0;  ///< the printed form's error (unit: `metric`)
+  double holding_error = 0.0;  ///< the holding form's error (unit: `metric`)
+  long samples = 0;            ///< samples the errors are the worst of
+  std::string metric;          ///< what the errors measure, against what
+  nlohmann::json details = nlohmann::json::object();  ///< auxiliary facts, by name
 
+  /// The record as a JSON object (the keys are the member names; `details` only when not empty).
   nlohmann::json toJson() const {
     nlohmann::json j = {{"equation", equation},
                         {"spot", spot},

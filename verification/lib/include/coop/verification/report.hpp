@@ -19,17 +19,19 @@ std::vector<std::pair<std::string, PrintedEquationResult>> loadPrintedEquationRe
     const std::string& directory);
 
 /// Renders a figure with gnuplot (`set terminal svg`) from data files in `work_directory`;
-/// returns the <svg> element. Throws std::runtime_error when gnuplot fails.
+/// returns the `<svg>` element. Throws std::runtime_error when gnuplot fails.
 std::string renderFigureSvg(const Figure& figure, const std::string& work_directory);
 
-/// The <svg> element of an SVG file's text, its gnuplot element ids prefixed with `figure_id`
-/// so that many figures can be inline in one HTML page. Throws when there is no <svg>.
+/// The `<svg>` element of an SVG file's text, its gnuplot element ids prefixed with `figure_id`
+/// so that many figures can be inline in one HTML page. Throws when there is no `<svg>`.
 std::string inlineSvg(const std::string& svg_file_text, const std::string& figure_id);
 
-/// The report as Markdown (figures referenced as figures/<id>.svg) and as HTML (figures
+/// The report as Markdown (figures referenced as `figures/<id>.svg`) and as HTML (figures
 /// inline). `svgs` maps figure ids to their rendered SVG (missing ids: a note instead).
 std::string markdownReport(const VerificationRun& run,
                            const std::vector<std::pair<std::string, std::string>>& svgs);
+/// The report as HTML (self-contained: CSS and figures inline), with the same `svgs` as
+/// markdownReport.
 std::string htmlReport(const VerificationRun& run,
                        const std::vector<std::pair<std::string, std::string>>& svgs);
 
@@ -39,12 +41,12 @@ std::string htmlReport(const VerificationRun& run,
 /// seconds, notes.
 std::string resultsJson(const std::vector<CheckResult>& results, const RunMetadata& metadata);
 
-/// The results as JUnit XML (`--junit FILE`): one <testcase> per check (classname: the system),
-/// <failure> when it failed, <skipped> when not applicable.
+/// The results as JUnit XML (`--junit FILE`): one `<testcase>` per check (classname: the system),
+/// `<failure>` when it failed, `<skipped>` when not applicable.
 std::string junitXml(const std::string& suite, const std::vector<CheckResult>& results);
 
-/// Renders every figure, then writes <dir>/report.md, <dir>/report.html and
-/// <dir>/figures/<id>.svg (each through a temporary name). Creates `out_directory`.
+/// Renders every figure, then writes `<dir>/report.md`, `<dir>/report.html` and
+/// `<dir>/figures/<id>.svg` (each through a temporary name). Creates `out_directory`.
 void writeReports(const VerificationRun& run, const std::string& out_directory);
 
 }  // namespace coop::verification

@@ -11,11 +11,12 @@
 
 namespace coop::verification {
 
+/// A scenario file loaded for `coop verify SCENARIO`.
 struct UserSystem {
-  std::string path;    ///< the scenario file as given
-  std::string label;   ///< its file name, for the report
-  std::string sha256;  ///< of the file's bytes
-  sim::ClosedLoopScenario scenario;
+  std::string path;                  ///< the scenario file as given
+  std::string label;                 ///< its file name, for the report
+  std::string sha256;                ///< of the file's bytes
+  sim::ClosedLoopScenario scenario;  ///< the scenario as loaded
   /// The model the reduced-model code is evaluated with; the independent solvers (Newton-Euler,
   /// Simbody) always use scenario.model. Equal to scenario.model unless a test perturbs it to
   /// show that the comparisons catch a wrong model.
@@ -23,9 +24,10 @@ struct UserSystem {
   /// Half-width of the positions drawn around the scenario's start [m]: half the task's
   /// workspace extent, at least 0.1 m.
   double position_spread = 0.1;
-  /// Magnitude of the drawn velocities [m/s] (the workspace crossed in about a second) and
-  /// angular velocities [rad/s].
+  /// Half-width of the drawn velocity components [m/s] (the workspace crossed in about a
+  /// second).
   double speed = 0.1;
+  /// Half-width of the drawn angular velocity components [rad/s].
   double angular_speed = 0.5;
 };
 
