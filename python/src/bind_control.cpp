@@ -128,19 +128,15 @@ void bindControl(py::module_& m) {
         return p.distribution == LoadDistribution::Weighted ? "weighted" : "moore_penrose";
       });
 
-  py::class_<Controller>(m, "Controller",
-                         "The centralized controller of Fig. 3-4: Controller(model, parameters) or "
-                         "Controller(scenario) with the scenario file's controller section.")
-      .def(py::init([](std::shared_ptr<const CooperativeModel> model,
-                       const ControllerParameters& parameters) {
-             return new Controller(std::move(model), parameters);
-           }),
-           py::arg("model").none(false), py::arg("parameters"))
+  bindToModelClass<CentralizedController, ControllerParameters>(
+      m, "Controller",
+      "The centralized controller of Fig. 3-4: Controller(model, parameters) or "
+      "Controller(scenario) with the scenario file's controller section.",
+      py::arg("parameters"))
       .def(py::init([](const Scenario& s) {
              return new Controller(s.model, sim::readClosedLoopScenario(s.scenario).controller);
            }),
            py::arg("scenario"))
-      .def_property_readonly("model", [](const Controller& c) { return c.model; })
       .def_property_readonly("parameters", [](const Controller& c) { return c.value.parameters(); })
       .def_property_readonly("period", [](const Controller& c) { return c.value.period(); })
       .def(

@@ -30,13 +30,9 @@ using Reference = BoundToModel<ReferenceModel>;
 }  // namespace
 
 void bindReference(py::module_& m) {
-  py::class_<Reference>(m, "ReferenceModel",
-                        "The Simbody closed-chain reference of a Model, reusable for many "
-                        "states (building it costs more than an evaluation).")
-      .def(py::init([](std::shared_ptr<const CooperativeModel> model) {
-             return new Reference(std::move(model));
-           }),
-           py::arg("model").none(false))
+  bindToModelClass<ReferenceModel>(m, "ReferenceModel",
+                                   "The Simbody closed-chain reference of a Model, reusable for "
+                                   "many states (building it costs more than an evaluation).")
       .def(
           "evaluate",
           [](Reference& r, const ObjectState& state, const CooperativeInput& input) {

@@ -25,6 +25,22 @@ struct BoundToModel {
   T value;
 };
 
+/// The Python class of BoundToModel<T>: constructed as `name(model, args...)` (`model` a Model,
+/// not None; `args` the further constructor arguments of T, named by `arg_names`), with the
+/// read-only property `model`. Returns the class for further definitions.
+template <class T, class... Args, class... ArgNames>
+py::class_<BoundToModel<T>> bindToModelClass(py::module_& m, const char* name, const char* doc,
+                                             const ArgNames&... arg_names) {
+  using Bound = BoundToModel<T>;
+  py::class_<Bound> c(m, name, doc);
+  c.def(py::init([](std::shared_ptr<const CooperativeModel> model, const Args&... args) {
+          return new Bound(std::move(model), args...);
+        }),
+        py::arg("model").none(false), arg_names...);
+  c.def_property_readonly("model", [](const Bound& b) { return b.model; });
+  return c;
+}
+
 /// CooperativeData with the model it was constructed for: its per-model constants are valid
 /// for that model only, so every algorithm refuses a Data of another model.
 struct Data : BoundToModel<CooperativeData> {

@@ -79,3 +79,9 @@ def test_reference_matches_coop_eval(model, moving, eval_json):
         # and the reduced model agrees with the closed chain (the project's central claim)
         np.testing.assert_allclose(result["acceleration"], eval_json["reduced"]["acceleration"],
                                    rtol=1e-8, atol=1e-9)
+
+
+def test_model_bound_objects_keep_their_model(model):
+    # Controller and ReferenceModel hold the Model they were built for (it lives as long as they do).
+    assert coop.ReferenceModel(model).model is model
+    assert coop.Controller(model, coop.ControllerParameters()).model is model
