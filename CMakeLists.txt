@@ -38,6 +38,14 @@ if(COOP_NATIVE)
   endif()
 endif()
 
+# Shared libraries (BUILD_SHARED_LIBS=ON, docs/install.md): every layer becomes a
+# libcoop_<layer>.so. -fno-semantic-interposition lets GCC inline and specialize calls between
+# the functions of one library in -fPIC code as in a static build (the reduced model's
+# evaluation relies on it); nothing interposes coop's symbols.
+if(BUILD_SHARED_LIBS AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 include(GNUInstallDirs)
 # Installed executables and shared libraries find coop's shared libraries in <prefix>/lib.
 if(NOT DEFINED CMAKE_INSTALL_RPATH)

@@ -26,6 +26,10 @@ foreach(component IN LISTS coop_components)
     # static library; its headers are not installed (none of the public headers include them).
     set(extra_targets coop_test_support)
   endif()
+  # Shared libraries carry the interface version: SONAME libcoop_<layer>.so.0.2 (a 0.x minor
+  # version may change the interface, as coopConfigVersion.cmake says).
+  set_target_properties(coop_${component} PROPERTIES VERSION ${PROJECT_VERSION}
+                        SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   install(TARGETS coop_${component} ${extra_targets} EXPORT coop-${component}-targets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -73,12 +77,17 @@ foreach(pc coop-model coop-io)
   install(FILES ${PROJECT_BINARY_DIR}/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endforeach()
 
-# The install test (examples/ against a temporary prefix) and the ABI test (consumers with other
-# -march than the library): scripts/install_test.sh, scripts/abi_test.sh.
+# The install test (examples/ against a temporary prefix), the same for a separate shared build
+# of the library layers and coop (BUILD_SHARED_LIBS=ON), and the ABI test (consumers with other
+# -march than the library): scripts/install_test.sh, scripts/install_shared_test.sh,
+# scripts/abi_test.sh.
 if(COOP_BUILD_TESTS)
   add_test(NAME install_examples COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/install_test.sh
                                          ${PROJECT_BINARY_DIR})
   set_tests_properties(install_examples PROPERTIES TIMEOUT 600)
+  add_test(NAME install_shared COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/install_shared_test.sh
+                                       ${PROJECT_BINARY_DIR} ${COOP_NATIVE} ${CMAKE_CXX_COMPILER})
+  set_tests_properties(install_shared PROPERTIES TIMEOUT 1800)
   string(JOIN "," coop_layout_definitions ${COOP_EIGEN_LAYOUT_DEFINITIONS})
   add_test(NAME abi_layout COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/abi_test.sh
                                    $<TARGET_FILE:coop_model> ${COOP_NATIVE} ${coop_layout_definitions})

@@ -30,14 +30,15 @@ if(NOT pybind11_FOUND)
                       "found (Debian: pybind11-dev python3-dev python3-numpy)")
 endif()
 
-# The module is a shared object that links the static coop libraries: they must be
-# position-independent. -fno-semantic-interposition lets GCC keep inlining and specializing
+# The module is a shared object that links the coop libraries: static ones (the default) must
+# be position-independent. -fno-semantic-interposition lets GCC keep inlining and specializing
 # calls between functions of one library inside -fPIC code (the reduced model's evaluation
 # relies on it); nothing interposes coop's symbols.
 set(coop_python_libraries coop_model coop_control coop_io coop_reference coop_sim)
 foreach(library IN LISTS coop_python_libraries)
   set_property(TARGET ${library} PROPERTY POSITION_INDEPENDENT_CODE ON)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # (A shared build has the flag everywhere already: top-level CMakeLists.txt.)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND NOT BUILD_SHARED_LIBS)
     set_property(TARGET ${library} APPEND PROPERTY COMPILE_OPTIONS -fno-semantic-interposition)
   endif()
 endforeach()
@@ -52,6 +53,10 @@ set_target_properties(coop_python PROPERTIES OUTPUT_NAME coop LIBRARY_OUTPUT_DIR
 
 set(COOP_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Where the module is installed, relative to the prefix (put it on PYTHONPATH)")
+# With BUILD_SHARED_LIBS the installed module finds coop's libraries relative to itself.
+file(RELATIVE_PATH coop_python_to_libdir /coop/${COOP_PYTHON_INSTALL_DIR}
+     /coop/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(coop_python PROPERTIES INSTALL_RPATH "$ORIGIN/${coop_python_to_libdir}")
 install(TARGETS coop_python LIBRARY DESTINATION ${COOP_PYTHON_INSTALL_DIR} COMPONENT python)
 
 if(COOP_BUILD_TESTS)

@@ -1,18 +1,25 @@
 #!/usr/bin/env bash
-# The install test (CTest `install_examples`; docs/install.md): installs a built tree into a
-# temporary prefix, checks what was installed, builds examples/ out of tree against it with
-# find_package(coop) and runs them, compares their numbers with the installed `coop eval`, and
-# builds example (a) once more with pkg-config instead of CMake.
-#   scripts/install_test.sh BUILD_DIR
+# The install test (CTest `install_examples`, and `install_shared` through
+# scripts/install_shared_test.sh; docs/install.md): installs a built tree into a temporary
+# prefix and moves the prefix elsewhere (an installed tree is relocatable), checks what was
+# installed, builds examples/ out of tree against it with find_package(coop) and runs them,
+# compares their numbers with the installed `coop eval`, and builds example (a) once more with
+# pkg-config instead of CMake.
+#   scripts/install_test.sh BUILD_DIR [--shared]
+# --shared: the tree was built with BUILD_SHARED_LIBS=ON; also checks that every layer is a
+# shared library, that the installed coop and libraries find each other through a relative
+# RPATH ($ORIGIN/../lib) and load coop's libraries from the prefix only.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "$1" && pwd)
+shared=${2:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
 fail() { echo "install_test: $*" >&2; exit 1; }
 
-cmake --install "$build" --prefix "$prefix" >/dev/null
+cmake --install "$build" --prefix "$work/staged" >/dev/null
+mv "$work/staged" "$prefix"  # nothing may refer to the prefix it was installed to
 data=$prefix/share/coop/fixtures
 scenario=$data/paper_peeling.yaml
 state=$data/states/paper_moving.yaml
@@ -27,6 +34,26 @@ for private in closed_chain_system.hpp random_system.hpp newton_euler.hpp check_
 done
 if grep -rqE '#include "(random_system|newton_euler|reference_systems|closed_chain_system)' "$prefix/include"; then
   fail "an installed header includes a private one"
+fi
+
+if [ "$shared" = --shared ]; then
+  for layer in model control io reference sim study verification; do
+    [ -e "$prefix/lib/libcoop_$layer.so" ] || fail "not installed: lib/libcoop_$layer.so"
+    [ ! -e "$prefix/lib/libcoop_$layer.a" ] || fail "a static lib/libcoop_$layer.a in a shared build"
+  done
+  for elf in "$prefix/bin/coop" "$prefix"/lib/libcoop_*.so; do
+    runpath=$(readelf -d "$elf" | sed -n 's/.*(\(RUNPATH\|RPATH\)).*\[\(.*\)\]/\2/p')
+    [ "$runpath" = '$ORIGIN/../lib' ] || fail "$(basename "$elf"): RUNPATH '$runpath', not \$ORIGIN/../lib"
+  done
+  # Every coop library the installed coop loads comes from the prefix (not the build tree).
+  loaded=0
+  while read -r name _ path _; do
+    [ "$(dirname "$(realpath "$path")")" = "$(realpath "$prefix/lib")" ] ||
+      fail "bin/coop loads $name from outside the prefix: $path"
+    loaded=$((loaded + 1))
+  done < <(ldd "$prefix/bin/coop" | grep 'libcoop_')
+  [ "$loaded" -ge 7 ] || fail "bin/coop loads $loaded coop libraries, not the seven layers"
+  echo "install_test: shared libraries, RUNPATH \$ORIGIN/../lib, coop loads them from the prefix"
 fi
 
 # A component brings its own dependencies only; a version outside 0.2 is refused.

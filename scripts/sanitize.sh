@@ -18,6 +18,6 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Also excluded: the tests that build or time other binaries (the install and ABI consumers,
 # the Doxygen run, the timing ratio, the Slurm cluster), which are not coop code under test.
-exclude=${COOP_SANITIZE_EXCLUDE-"reference_tests|golden|verify_tests:.*closed loop|install_examples|abi_layout|api_docs|ratio_guard|sweep_slurm"}
+exclude=${COOP_SANITIZE_EXCLUDE-"reference_tests|golden|verify_tests:.*closed loop|install_examples|install_shared|abi_layout|api_docs|ratio_guard|sweep_slurm"}
 cd "$build"
 ctest --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"} "$@"
