@@ -32,6 +32,8 @@ struct TrajectoryRow {
   AxisSelection force_axes{};        ///< S from this row's time on
 };
 
+/// The `trajectory` task: the rows of its CSV file (times after the run's start, increasing) and
+/// which feed-forward columns the file gave.
 struct TrajectoryTaskParameters {
   std::vector<TrajectoryRow> rows;  ///< at least one
   bool has_velocity = false;        ///< the rows' velocities are the feed-forward at the rows
@@ -45,11 +47,14 @@ constexpr double kTrajectoryMaxRotationDeg = 270.0;
 /// A bad row: `row` (0-based), `reason` (without the row).
 class TrajectoryRowError : public std::invalid_argument {
  public:
+  /// The error of row `row` (0-based) for `reason`; what() is "row ROW: REASON".
   TrajectoryRowError(std::size_t row, const std::string& reason)
       : std::invalid_argument("row " + std::to_string(row) + ": " + reason),
         row_(row),
         reason_(reason) {}
+  /// The bad row, 0-based.
   std::size_t row() const { return row_; }
+  /// Why it is bad (without the row).
   const std::string& reason() const { return reason_; }
 
  private:
@@ -72,6 +77,11 @@ Mat3 so3LeftJacobian(const Vec3& phi);
 /// Its time derivative along phi(t) with rate phi'.
 Mat3 so3LeftJacobianRate(const Vec3& phi, const Vec3& phi_rate);
 
+/// The trajectory task's supervisor: between rows the position and the rotation vector phi
+/// (q = exp(phi) q_0) are interpolated together (a C2 cubic spline with zero end velocities, or
+/// cubic / quintic Hermite when the file gives velocities / accelerations), the wrench linearly;
+/// each row's selection holds until the next row, and a change of it is a switch event. After the
+/// last row its pose and wrench are held.
 class TrajectoryTaskSupervisor final : public TaskSupervisor {
  public:
   /// Starts at t0 (the rows' times are after t0). Throws like validate().
