@@ -3,6 +3,7 @@
 // range check; a refusal is an InputError naming the option (exit 2, one line).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 namespace coop::cli {
@@ -13,5 +14,8 @@ double optionNumber(const std::string& option, const std::string& text, double l
 /// A whole number within [low, high] (no sign tricks, no fraction, no clamping).
 long long optionInteger(const std::string& option, const std::string& text, long long low,
                         long long high);
+
+/// A random seed: a whole number 0 to 2^63 - 1, as a scenario's `noise.seed`.
+std::uint64_t optionSeed(const std::string& option, const std::string& text);
 
 }  // namespace coop::cli

@@ -18,10 +18,12 @@
 #include <string>
 #include <vector>
 
+#include "cli_values.hpp"
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/io/sha256.hpp"
 #include "coop/sim/output.hpp"
+#include "coop/sim/run_limits.hpp"
 #include "coop/verification/check.hpp"
 #include "coop/verification/golden.hpp"
 #include "coop/verification/report.hpp"
@@ -41,8 +43,8 @@ struct GoldenOptions {
   std::vector<std::string> cases;
   std::string scenario;
   std::string name;
-  double duration = -1.0;
-  double rate = 10.0;
+  std::string duration;  // empty: the scenario's
+  std::string rate;      // empty: 10 Hz
   std::string plant = "reference";
   std::vector<std::string> tolerances;
 };
@@ -70,12 +72,7 @@ v::GoldenTolerances parseTolerances(const std::vector<std::string>& specs) {
       throw io::InputError("--tolerance", spec,
                            "expected GROUP=VALUE with GROUP one of time, position, orientation, "
                            "velocity, wrench");
-    char* end = nullptr;
-    const std::string value = spec.substr(eq + 1);
-    const double x = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || !(x >= 0.0) || x == HUGE_VAL)
-      throw io::InputError("--tolerance", spec, "the value must be a number >= 0");
-    tolerances[group] = x;
+    tolerances[group] = optionNumber("--tolerance " + group, spec.substr(eq + 1), 0.0, 1e300);
   }
   return tolerances;
 }
@@ -90,8 +87,9 @@ void stamp(v::GoldenCase& c, const std::string& command) {
 void runRecord(const GoldenOptions& o) {
   v::GoldenRecordOptions options;
   options.name = o.name;
-  options.duration = o.duration;
-  options.rate = o.rate;
+  if (!o.duration.empty())
+    options.duration = optionNumber("--duration", o.duration, 1e-9, sim::kMaxDuration);
+  options.rate = o.rate.empty() ? 10.0 : optionNumber("--rate", o.rate, 1e-9, sim::kMaxControlRate);
   options.plant = o.plant;
   options.tolerances = parseTolerances(o.tolerances);
   v::GoldenSet set;

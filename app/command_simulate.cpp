@@ -40,9 +40,8 @@ void runSimulateCommand(const SimulateOptions& o) {
   // Command-line numbers first, read like file keys (cli_values.hpp).
   const double duration =
       o.duration.empty() ? -1.0 : optionNumber("--duration", o.duration, 1e-9, sim::kMaxDuration);
-  const long long seed =
-      o.seed.empty() ? -1
-                     : optionInteger("--seed", o.seed, 0, std::numeric_limits<long long>::max());
+  const std::optional<std::uint64_t> seed =
+      o.seed.empty() ? std::nullopt : std::optional(optionSeed("--seed", o.seed));
   sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(o.scenario_path);
   for (const std::string& w : sim::sanityWarnings(scenario))
     std::cerr << "coop simulate: warning: " << o.scenario_path << ": " << w << '\n';
@@ -51,11 +50,13 @@ void runSimulateCommand(const SimulateOptions& o) {
   sim::RunOptions run;
   run.duration = duration > 0.0 ? duration : scenario.simulation.duration;
   run.noise = o.noise.empty() ? scenario.noise.enabled : o.noise == "on";
-  run.seed = seed >= 0 ? static_cast<std::uint64_t>(seed) : scenario.noise.seed;
+  run.seed = seed.value_or(scenario.noise.seed);
   sim::checkRunSize(scenario, run, o.scenario_path,
                     duration > 0.0 ? "--duration" : o.scenario_path);
   for (const std::string& w : sim::impedanceStabilityWarnings(scenario, o.scenario_path))
     std::cerr << "coop simulate: warning: " << w << '\n';
+  // What the plant refuses (e.g. Simbody) is bad input, found before --out is touched.
+  auto plant = sim::makeScenarioPlant(kind, scenario, o.scenario_path);
 
   namespace fs = std::filesystem;
   // The files of a set; the previous set in --out is replaced as a whole (coop/io/safe_write.hpp).
@@ -74,8 +75,6 @@ void runSimulateCommand(const SimulateOptions& o) {
   io::ProgressReporter progress(std::string("coop simulate ") + sim::plantName(kind), run.duration,
                                 "s simulated", io::progressMode(o.quiet));
   run.progress = [&progress](double t, double) { progress.update(t); };
-  auto plant = sim::makePlant(kind, scenario.model, scenario.simulation.reduced,
-                              scenario.simulation.reference);
   const sim::RunResult result = sim::runClosedLoop(scenario, *plant, run);
   if (result.complete) progress.finish();
 

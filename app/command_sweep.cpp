@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "cli_values.hpp"
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/study/collect.hpp"
@@ -21,9 +22,9 @@ namespace {
 struct SweepOptions {
   std::string sweep;
   std::string directory;
-  unsigned jobs = 1;
+  std::string jobs = "1";
   std::string shard = "0/1";
-  std::size_t array_size = 16;
+  std::string array_size = "16";
   std::string partition, time;
 };
 
@@ -63,17 +64,17 @@ void registerSweepCommand(CLI::App& app) {
   CLI::App* run =
       sweep->add_subcommand("run", "Run the unfinished runs of a run directory (or one shard)");
   run->add_option("directory", o->directory, "run directory (coop sweep plan)")->required();
-  run->add_option("--jobs", o->jobs, "worker threads (each run is single-threaded)")
-      ->check(CLI::Range(1u, 1024u));
+  run->add_option("--jobs", o->jobs, "worker threads, 1 to 1024 (each run is single-threaded)");
   run->add_option("--shard", o->shard, "I/N: only the runs whose index is I modulo N");
   run->callback([o] {
+    const auto jobs = static_cast<unsigned>(optionInteger("--jobs", o->jobs, 1, 1024));
     const study::Shard shard = study::parseShard(o->shard, "--shard");
-    const study::RunStatistics s = study::runSweep(o->directory, o->jobs, shard);
+    const study::RunStatistics s = study::runSweep(o->directory, jobs, shard);
     std::printf(
         "coop sweep run: shard %zu/%zu: %zu runs, %zu finished before, %zu run now (%zu "
         "succeeded) in %.3f s with %u jobs\n",
         shard.index, shard.count, s.shard_runs, s.skipped, s.ran, s.succeeded, s.wall_seconds,
-        o->jobs);
+        jobs);
     std::printf("  open      %8.3f s (read and check the run directory)\n", s.open_seconds);
     printMs("derive", s.derive_seconds, s.ran);
     printMs("simulate", s.simulate_seconds, s.ran);
@@ -93,13 +94,14 @@ void registerSweepCommand(CLI::App& app) {
   CLI::App* slurm = sweep->add_subcommand(
       "slurm", "Write sbatch scripts: the shards as a job array, then collect");
   slurm->add_option("directory", o->directory, "run directory")->required();
-  slurm->add_option("--array-size", o->array_size, "array tasks K (shards; at most the run count)")
-      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+  slurm->add_option("--array-size", o->array_size,
+                    "array tasks K, 1 to 100000 (shards; at most the run count)");
   slurm->add_option("--partition", o->partition, "Slurm partition");
   slurm->add_option("--time", o->time, "time limit per array task (e.g. 00:30:00)");
   slurm->callback([o] {
     study::SlurmOptions s;
-    s.array_size = o->array_size;
+    s.array_size =
+        static_cast<std::size_t>(optionInteger("--array-size", o->array_size, 1, 100000));
     s.partition = o->partition;
     s.time = o->time;
     s.coop_binary = ownExecutable();

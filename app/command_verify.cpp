@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_values.hpp"
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/io/progress.hpp"
@@ -27,24 +28,41 @@ namespace coop::cli {
 
 namespace {
 
+constexpr std::uint64_t kDefaultSeed = 20240615;
+
 struct VerifyOptions {
   std::string out_directory = "verify-out";
   bool quick = false;
-  std::uint64_t seed = 20240615;
+  std::string seed;  // empty: kDefaultSeed
   std::vector<std::string> only;
   std::string results_directory;
   std::vector<std::string> scenarios;
   bool json = false;
   std::string junit;
-  int jobs = 0;  // 0: one per core
+  std::string jobs;  // empty: one per core
   bool quiet = false;
 };
 
-void runVerifyCommand(const VerifyOptions& options, const std::string& command_line) {
+/// The command-line numbers, read like file keys (cli_values.hpp).
+struct VerifyNumbers {
+  std::uint64_t seed = kDefaultSeed;
+  int jobs = 0;  // 0: one per core
+};
+
+VerifyNumbers readVerifyNumbers(const VerifyOptions& options) {
+  VerifyNumbers n;
+  if (!options.seed.empty()) n.seed = optionSeed("--seed", options.seed);
+  if (!options.jobs.empty())
+    n.jobs = static_cast<int>(optionInteger("--jobs", options.jobs, 1, 64));
+  return n;
+}
+
+void runVerifyCommand(const VerifyOptions& options, const VerifyNumbers& numbers,
+                      const std::string& command_line) {
   namespace v = coop::verification;
   v::CheckContext context;
   context.quick = options.quick;
-  context.seed = options.seed;
+  context.seed = numbers.seed;
   const v::CheckRegistry registry = v::builtinChecks().filtered(options.only);
   if (registry.checks().empty())
     throw io::InputError("command line", "--only", "matches no check (coop verify --list)");
@@ -57,7 +75,7 @@ void runVerifyCommand(const VerifyOptions& options, const std::string& command_l
   run.metadata = v::collectRunMetadata(context, command_line);
   const auto start = std::chrono::steady_clock::now();
   v::CheckRunOptions run_options;
-  run_options.jobs = options.jobs > 0 ? options.jobs : v::defaultCheckJobs();
+  run_options.jobs = numbers.jobs > 0 ? numbers.jobs : v::defaultCheckJobs();
   run_options.progress = io::progressMode(options.quiet);
   if (systems.empty()) run.results = v::runChecks(registry, context, run_options);
   for (const auto& system : systems) {
@@ -133,12 +151,12 @@ void registerVerifyCommand(CLI::App& app) {
   verify->add_option("--junit", options->junit, "write the results as JUnit XML to FILE");
   verify->add_option("--out", options->out_directory, "report directory (default verify-out)");
   verify->add_flag("--quick", options->quick, "reduced sample sizes (under a minute)");
-  verify->add_option("--seed", options->seed, "base seed of the random states");
-  verify
-      ->add_option("--jobs", options->jobs,
-                   "checks run at the same time, 1 to 64 (default: one per core); the results "
-                   "and the report do not depend on it")
-      ->check(CLI::Range(1, 64));
+  verify->add_option("--seed", options->seed,
+                     "base seed of the random states, a whole number 0 to 2^63-1 (default " +
+                         std::to_string(kDefaultSeed) + ")");
+  verify->add_option("--jobs", options->jobs,
+                     "checks run at the same time, 1 to 64 (default: one per core); the results "
+                     "and the report do not depend on it");
   verify->add_flag("--quiet", options->quiet, "no progress line on stderr");
   verify->add_option("--only", options->only, "run only the checks whose names contain these");
   verify->add_option("--results", options->results_directory,
@@ -146,6 +164,7 @@ void registerVerifyCommand(CLI::App& app) {
                      "$COOP_RESULTS_DIR)");
   verify->add_flag("--list", *list, "list the checks and exit");
   verify->callback([options, list, verify] {
+    const VerifyNumbers numbers = readVerifyNumbers(*options);
     if (*list) {
       const coop::verification::CheckRegistry registry = coop::verification::builtinChecks();
       for (const auto& c : registry.checks()) std::cout << c.name << "  " << c.title << "\n";
@@ -153,11 +172,11 @@ void registerVerifyCommand(CLI::App& app) {
     }
     std::string command_line = "coop verify";
     if (options->quick) command_line += " --quick";
-    command_line += " --seed " + std::to_string(options->seed) + " --out " + options->out_directory;
+    command_line += " --seed " + std::to_string(numbers.seed) + " --out " + options->out_directory;
     for (const auto& o : options->only) command_line += " --only " + o;
     for (const auto& s : options->scenarios) command_line += " " + s;
     (void)verify;
-    runVerifyCommand(*options, command_line);
+    runVerifyCommand(*options, numbers, command_line);
   });
 }
 

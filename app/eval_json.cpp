@@ -50,9 +50,11 @@ nlohmann::json evalToJson(const io::Scenario& scenario, const io::EvalState& sta
   document["reduced"] = reducedEvalToJson(scenario.model, state.object, state.input);
   try {
     document["reference"] = referenceEvalToJson(scenario.model, state.object, state.input);
+  } catch (const ReferenceSetupError& e) {
+    // The reference refuses what Simbody cannot represent (e.g. an inertia that is not a rigid
+    // body's) or start.
+    throw io::InputError(scenario.path, e.key(), e.reason());
   } catch (const std::invalid_argument& e) {
-    // The reference refuses parameters Simbody cannot represent (e.g. an inertia that is not
-    // a rigid body's); the message names the key.
     throw io::InputError(scenario.path, "", e.what());
   }
   return document;

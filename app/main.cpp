@@ -91,8 +91,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help, or the usage error to stderr
-    return code == static_cast<int>(CLI::ExitCodes::Success) ? code : kExitBadInput;
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+      return app.exit(e);  // --help or --version: printed on stdout
+    std::cerr << "coop: error: " << oneLine(e.what()) << "; see --help\n";
+    return kExitBadInput;
   } catch (const coop::io::Interrupted& e) {
     std::cerr << "coop: stopped: " << oneLine(e.what()) << '\n';
     return 128 + e.signal();

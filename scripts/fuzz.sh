@@ -3,7 +3,8 @@
 # (fuzz/fuzz_scenario_state.cpp) with libFuzzer, ASan and UBSan, for SECONDS (default 60).
 # Usage: scripts/fuzz.sh [SECONDS] [extra libFuzzer flags]
 # Builds in build-fuzz/ with clang-14; the corpus is build-fuzz/corpus, seeded from fixtures/
-# (each scenario alone, and the paper's scenario with each state). A finding is written to
+# (each scenario alone and with each state) and fuzz/regressions/ (earlier findings). A finding
+# (crash, leak, UB report, out-of-memory or a timeout above 10 s) is written to
 # build-fuzz/artifacts/ and fails the script; turn it into a regression test (docs/security.md).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -30,6 +31,7 @@ for scenario in "$root"/fixtures/*.yaml; do
   done
   i=$((i + 1))
 done
+cp "$root"/fuzz/regressions/* "$seeds/"
 # Leaks are findings too (ASan's leak check at exit of each crash/timeout report).
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -37,12 +39,7 @@ status=0
 "$build/fuzz/fuzz_scenario_state" "$corpus" "$seeds" -max_total_time="$seconds" -timeout=10 \
   -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" "$@" ||
   status=$?
-# libFuzzer exits 70 after a timeout (also with -fork=1 -ignore_timeouts=1): a timeout alone
-# (the known yaml-cpp hang, docs/security.md) is reported; a crash, leak or OOM fails.
-findings=$(find "$artifacts" -type f ! -name 'timeout-*' | wc -l)
-timeouts=$(find "$artifacts" -type f -name 'timeout-*' | wc -l)
-echo "coop fuzz: $findings finding(s), $timeouts timeout(s); artifacts in $artifacts" >&2
+findings=$(find "$artifacts" -type f | wc -l)
+echo "coop fuzz: $findings finding(s); artifacts in $artifacts" >&2
 if [ "$findings" -gt 0 ]; then exit 1; fi
-if [ "$status" -ne 0 ] && [ "$status" -ne 70 ]; then exit "$status"; fi
-if [ "$status" -eq 70 ] && [ "$timeouts" -eq 0 ]; then exit "$status"; fi
-exit 0
+exit "$status"

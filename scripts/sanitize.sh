@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer, in its own build
-# directory (build-asan/, Debug-level checks at -O1 so it stays fast enough). Any finding fails
-# (UBSan does not recover, ASan aborts). Usage: scripts/sanitize.sh [extra ctest args]
-# The slowest reference-plant (Simbody) and long closed-loop cases are excluded by
-# COOP_SANITIZE_EXCLUDE (a ctest -E regex; docs/security.md lists them); set it empty to run all.
+# directory (build-asan/, -O1 so it stays fast enough; ccache when found, like every build).
+# Any finding fails: UBSan does not recover (-fno-sanitize-recover, halt_on_error), ASan aborts,
+# leaks are reported at exit. Usage: scripts/sanitize.sh [extra ctest args]
+# Excluded, because they cannot run under ASan (COOP_SANITIZE_EXCLUDE, a ctest -E regex):
+#  - the Python module (not built): Debian's python3 is not linked with the ASan runtime;
+#  - model_alloc_tests, control_alloc_tests: they replace malloc and operator new with
+#    counting versions, and ASan must own the allocator;
+#  - install_examples, abi_layout: they build consumer programs against the installed
+#    libraries without -fsanitize, which cannot link the instrumented objects;
+#  - ratio_guard: a timing ratio calibrated on the optimized build.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$root/build-asan"
@@ -16,8 +22,10 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOOP_BUILD_BENC
 cmake --build "$build" -j"$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Also excluded: the tests that build or time other binaries (the install and ABI consumers,
-# the Doxygen run, the timing ratio, the Slurm cluster), which are not coop code under test.
-exclude=${COOP_SANITIZE_EXCLUDE-"reference_tests|golden|verify_tests:.*closed loop|install_examples|abi_layout|api_docs|ratio_guard|sweep_slurm"}
+exclude=${COOP_SANITIZE_EXCLUDE-"alloc_tests|install_examples|abi_layout|ratio_guard"}
+start=$(date +%s)
 cd "$build"
-ctest --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"} "$@"
+status=0
+ctest --output-on-failure -j"$(nproc)" ${exclude:+-E "$exclude"} "$@" || status=$?
+echo "coop sanitize: ctest took $(($(date +%s) - start)) s" >&2
+exit "$status"

@@ -134,10 +134,16 @@ TEST_CASE("hostile: a symlink planted at a temporary name is never followed",
   SECTION("writeFileAtomically replaces a symlink at the destination, not its target") {
     const fs::path link = fs::path(scratch.path()) / "out.txt";
     fs::create_symlink(victim, link);
+    // Also at the fixed temporary names a writer might use (coop's former ones among them).
+    for (const char* name : {"out.txt.tmp", ".out.txt.tmp", "out.txt~"})
+      fs::create_symlink(victim, fs::path(scratch.path()) / name);
     writeFileAtomically(link.string(), "new\n");
     CHECK_FALSE(fs::is_symlink(link));
     CHECK(slurp(link) == "new\n");
     CHECK(slurp(victim) == "precious\n");
+    CHECK(fs::is_symlink(fs::path(scratch.path()) / "out.txt.tmp"));  // not ours: left alone
+    fs::remove(fs::path(scratch.path()) / "out.txt.tmp");
+    fs::remove(fs::path(scratch.path()) / ".out.txt.tmp");
     CHECK(leftovers(scratch.path()).empty());
   }
   SECTION("coop simulate with symlinks at every formerly fixed temporary name") {
@@ -146,11 +152,16 @@ TEST_CASE("hostile: a symlink planted at a temporary name is never followed",
     for (const char* name : {"trajectory.csv.tmp", "summary.json.tmp", "figure07.svg.tmp",
                              "figure14.svg.tmp", "gnuplot.log.tmp"})
       fs::create_symlink(victim, out / name);
+    // And at the final names: the new files replace the links, never write through them.
+    for (const char* name : {"trajectory.csv", "summary.json", "figure07.svg"})
+      fs::create_symlink(victim, out / name);
     const CommandResult run = runCoop({"simulate", paperScenarioPath(), "--out", out.string(),
                                        "--duration", "0.3", "--noise", "off"});
     INFO(run.err);
     CHECK(run.exit_code == 0);
     CHECK(slurp(victim) == "precious\n");
+    CHECK_FALSE(fs::is_symlink(out / "trajectory.csv"));
+    CHECK_FALSE(fs::is_symlink(out / "summary.json"));
     CHECK(fs::is_symlink(out / "trajectory.csv.tmp"));  // not ours: left alone
     CHECK_FALSE(fs::exists(stagingIn(out)));
   }
@@ -253,10 +264,61 @@ TEST_CASE("hostile: command-line numbers are read like file keys", "[io][cli][ho
   refused({"eval", s, "--state", paperMovingStatePath(), "--indent", "100000000"}, "--indent",
           "within");
   refused({"eval", s, "--state", paperMovingStatePath(), "--indent", "-2"}, "--indent", "within");
+  // Every subcommand's numbers (the checks come before any file is read or written).
+  refused({"verify", "--list", "--seed", "-1"}, "--seed", "within");
+  refused({"verify", "--list", "--seed", "18446744073709551616"}, "--seed", "whole");
+  refused({"verify", "--list", "--seed", "1e3"}, "--seed", "whole");
+  refused({"verify", "--out", out, "--jobs", "0"}, "--jobs", "within [1, 64]");
+  refused({"verify", "--out", out, "--jobs", "nan"}, "--jobs", "whole");
+  refused({"golden", "record", s, "--dir", out, "--duration", "nan"}, "--duration", "a number");
+  refused({"golden", "record", s, "--dir", out, "--duration", "1e6"}, "--duration", "within");
+  refused({"golden", "record", s, "--dir", out, "--rate", "inf"}, "--rate", "a number");
+  refused({"golden", "record", s, "--dir", out, "--rate", "0"}, "--rate", "within");
+  refused({"golden", "record", s, "--dir", out, "--tolerance", "position=0x10"},
+          "--tolerance position", "a number");
+  refused({"golden", "record", s, "--dir", out, "--tolerance", "wrench=-1"}, "--tolerance wrench",
+          "within");
+  refused({"sweep", "run", out, "--jobs", "0"}, "--jobs", "within [1, 1024]");
+  refused({"sweep", "run", out, "--jobs", "1.5"}, "--jobs", "whole");
+  refused({"sweep", "run", out, "--jobs", "99999999999999999999"}, "--jobs", "whole");
+  refused({"sweep", "run", out, "--shard", "1/1"}, "--shard", "below N");
+  refused({"sweep", "slurm", out, "--array-size", "-1"}, "--array-size", "within");
+  refused({"sweep", "slurm", out, "--array-size", "1e2"}, "--array-size", "whole");
+  for (const std::string time : {"1:60", "1-24", "1:2:3:4", "x", "1-2:60", ":5", "9999999999"})
+    refused({"sweep", "slurm", out, "--time", time}, "--time", "expected a time limit");
+  refused({"simulate", s, "--out", out, "--no-such-option"}, "coop: error", "not expected");
   const CommandResult indented =
       runCoop({"eval", s, "--state", paperMovingStatePath(), "--indent", "2"});
   CHECK(indented.exit_code == 0);
   CHECK(indented.out.rfind("{\n  \"", 0) == 0);
+}
+
+TEST_CASE("hostile: what the reference plant refuses is bad input (exit 2, one line)",
+          "[io][cli][hostile]") {
+  ScratchDirectory scratch;
+  std::string text = slurp(paperScenarioPath());
+  const std::string from = "  inertia: 8.0 ";
+  REQUIRE(text.find(from) != std::string::npos);
+  // Positive definite, so the scenario is valid for the reduced plant, but no rigid body has
+  // these principal moments (5 > 1 + 1): Simbody cannot build it.
+  const std::string s = scratch.writeText(
+      "flat.yaml", text.replace(text.find(from), from.size(), "  inertia: [1, 1, 5]"));
+  const std::string out = scratch.path() + "/out";
+  auto refused = [&](const std::vector<std::string>& args) {
+    const CommandResult run = runCoop(args);
+    INFO(run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err,
+               Catch::Matchers::Contains(s + ": object.inertia: not the inertia of a rigid body"));
+    CHECK_FALSE(fs::exists(out));
+  };
+  refused({"simulate", s, "--plant", "reference", "--out", out, "--duration", "0.01"});
+  refused({"golden", "record", s, "--dir", out, "--duration", "0.01"});
+  const CommandResult reduced =
+      runCoop({"simulate", s, "--out", out, "--duration", "0.01", "--quiet"});
+  CHECK(reduced.exit_code == 0);
 }
 
 TEST_CASE("hostile: input files are regular, bounded and hold one YAML document", "[io][hostile]") {
@@ -285,7 +347,31 @@ TEST_CASE("hostile: input files are regular, bounded and hold one YAML document"
     const std::string two =
         scratch.writeText("two.yaml", slurp(paperScenarioPath()) + "---\na: 1\n");
     const InputError e = requireInputError([&] { loadYamlFile(two); });
-    checkInputError(e, two, "", "2 YAML documents");
+    checkInputError(e, two, "", "more than one YAML document");
+  }
+  SECTION("a ',' where a document starts (a fuzzing find: yaml-cpp 0.7 looped without end)") {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<std::pair<std::string, std::string>> starts = {
+        {",", "line 1"},
+        {", a: 1\n", "line 1"},
+        {"# c\n\n  ,x\n", "line 3"},
+        {"%YAML 1.2\n--- ,\n", "line 2"},
+        {"&a !t ,\n", "line 1"},
+        {"\xEF\xBB\xBF,", "line 1"}};
+    for (const auto& [text, line] : starts)
+      checkInputError(requireInputError([&] { parseYamlText(text, "c.yaml"); }), "c.yaml", line,
+                      "a document cannot start with ','");
+    // Text after the first document (here where the next one would start) is a second one.
+    for (const std::string text : {"[1]\n,\n", "a: 1\n---\n,\n", "a: 1\n...\n, b\n"})
+      checkInputError(requireInputError([&] { parseYamlText(text, "c.yaml"); }), "c.yaml", "",
+                      "more than one YAML document");
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    CHECK(parseYamlText("a: [1\n, 2]\nb: ',x'\n", "ok.yaml").isMap());  // a ',' inside is fine
+    // The fuzzer's input: a scenario with pieces pasted into it, line 4 starting with ','.
+    const std::string found =
+        std::string(COOP_FIXTURES_DIR) + "/../fuzz/regressions/yaml_cpp_comma_hang.yaml";
+    checkInputError(requireInputError([&] { loadYamlFile(found); }), found, "line 4",
+                    "a document cannot start with ','");
   }
   SECTION("bytes YAML does not allow (a fuzzing find: yaml-cpp 0.7 looped on it)") {
     // The fuzzer's input, shortened: a comma and a run of 0xFF bytes.

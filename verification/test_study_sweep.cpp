@@ -249,6 +249,14 @@ TEST_CASE("Slurm scripts: an array of K shards and a collection after it", "[stu
   CHECK_THAT(array, Catch::Matchers::Contains("'/opt/it'\\''s/coop' sweep run '"));
   CHECK_THAT(array, Catch::Matchers::Contains("--shard \"$SLURM_ARRAY_TASK_ID/3\""));
   CHECK_THAT(fileText(files[2]), Catch::Matchers::Contains("--dependency=afterok:\"$array\""));
+  for (const std::string time : {"90", "30:15", "2-12", "2-12:30", "1-00:00:59", "UNLIMITED"}) {
+    o.time = time;
+    CHECK_THAT(fileText(writeSlurmScripts(dir.path() + "/run dir", o)[0]),
+               Catch::Matchers::Contains("#SBATCH --time=" + time + "\n"));
+  }
+  o.time = "00:60:00";  // the CLI test (test_io_hostile.cpp) has the other refusals
+  requireInputError([&] { writeSlurmScripts(dir.path() + "/run dir", o); });
+  o.time = "";
   o.partition = "a b";
   requireInputError([&] { writeSlurmScripts(dir.path() + "/run dir", o); });
 }

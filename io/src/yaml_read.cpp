@@ -3,8 +3,11 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -157,6 +160,68 @@ void refuseNonYamlText(const std::string& text, const std::string& path) {
   }
 }
 
+/// Refuses a ',' where a document's first node starts (after comments, directives, a '---' and
+/// node properties): yaml-cpp 0.7 consumes no token there, so `YAML::LoadAll` returns an empty
+/// document and starts the next one at the same token, without end and allocating each time
+/// (upstream issue 1040; found by fuzzing, docs/security.md). Only the first document is
+/// checked: a later one is refused as a second document by `countDocumentsUpToTwo`.
+void refuseFlowEntryAtDocumentStart(const std::string& text, const std::string& path) {
+  int line = 1;
+  std::size_t i = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;  // a byte order mark
+  auto atLineStart = [&](std::size_t k) { return k == 0 || text[k - 1] == '\n'; };
+  auto skipToLineEnd = [&] {
+    while (i < text.size() && text[i] != '\n') ++i;
+  };
+  auto isMarker = [&](const char* marker) {
+    return atLineStart(i) && text.compare(i, 3, marker) == 0 &&
+           (i + 3 == text.size() || std::isspace(static_cast<unsigned char>(text[i + 3])));
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      ++i;
+    } else if (c == ' ' || c == '\t' || c == '\r') {
+      ++i;
+    } else if (c == '#' || (c == '%' && atLineStart(i))) {  // a comment or a directive
+      skipToLineEnd();
+    } else if (isMarker("---") || isMarker("...")) {
+      i += 3;
+    } else if (c == '&' || c == '!') {  // an anchor or a tag: the node follows
+      while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) &&
+             text[i] != ',')
+        ++i;
+    } else {
+      if (c == ',')
+        throw InputError(path, "line " + std::to_string(line),
+                         "YAML syntax error: a document cannot start with ','");
+      return;
+    }
+  }
+}
+
+/// Parses documents without building them, stopping at the second: bounded even where
+/// `YAML::LoadAll` is not (see `refuseFlowEntryAtDocumentStart`).
+bool holdsMoreThanOneDocument(const std::string& text) {
+  struct Ignore final : YAML::EventHandler {
+    void OnDocumentStart(const YAML::Mark&) override {}
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } ignore;
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  return parser.HandleNextDocument(ignore) && parser.HandleNextDocument(ignore);
+}
+
 }  // namespace
 
 std::string readInputFile(const std::string& path) {
@@ -203,20 +268,20 @@ YamlValue loadYamlFile(const std::string& path) {
 
 YamlValue parseYamlText(const std::string& text, const std::string& path) {
   refuseNonYamlText(text, path);
-  std::vector<YAML::Node> documents;
+  refuseFlowEntryAtDocumentStart(text, path);
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    if (holdsMoreThanOneDocument(text))
+      throw InputError(path, "",
+                       "the file holds more than one YAML document ('---', or text after the first "
+                       "document's end); expected one");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(
         path,
         "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1),
         "YAML syntax error: " + e.msg);
   }
-  if (documents.size() > 1)
-    throw InputError(path, "",
-                     "the file holds " + std::to_string(documents.size()) +
-                         " YAML documents ('---'); expected one");
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root || root.IsNull()) throw InputError(path, "", "the file is empty");
   return YamlValue(root, path, "");
 }

@@ -33,10 +33,9 @@ void checkPhysicalInertia(const Mat3& J, const std::string& what) {
   const Mat3 S = 0.5 * J.trace() * Mat3::Identity() - J;
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(0.5 * (S + S.transpose()), Eigen::EigenvaluesOnly);
   if (eig.eigenvalues().minCoeff() < -1e-9 * J.trace())
-    throw std::invalid_argument(
-        what +
-        ": not the inertia of a rigid body (principal moments violate the triangle "
-        "inequality); the Simbody reference cannot represent it");
+    throw ReferenceSetupError(what,
+                              "not the inertia of a rigid body (principal moments violate the "
+                              "triangle inequality); the Simbody reference cannot represent it");
 }
 
 }  // namespace

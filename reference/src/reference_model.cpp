@@ -6,6 +6,9 @@ namespace coop {
 
 using reference_detail::ClosedChainSystem;
 
+ReferenceSetupError::ReferenceSetupError(const std::string& key, const std::string& reason)
+    : std::invalid_argument(key + ": " + reason), key_(key), reason_(reason) {}
+
 struct ReferenceModel::Impl {
   explicit Impl(const CooperativeModel& model) : plant(model), state(plant.defaultState()) {}
   ClosedChainSystem plant;

@@ -14,12 +14,26 @@ namespace {
 
 void checkOptions(const ReferenceIntegratorOptions& o) {
   if (!(std::isfinite(o.accuracy) && o.accuracy > 0.0 && o.accuracy < 1.0))
-    throw std::invalid_argument("reference integrator: accuracy must be in (0, 1)");
+    throw ReferenceSetupError("simulation.reference.accuracy", "must be in (0, 1)");
   if (!(std::isfinite(o.constraint_tolerance) && o.constraint_tolerance > 0.0))
-    throw std::invalid_argument("reference integrator: constraint_tolerance must be positive");
+    throw ReferenceSetupError("simulation.reference.constraint_tolerance", "must be positive");
   if (!(std::isfinite(o.maximum_step) && o.maximum_step >= 0.0))
-    throw std::invalid_argument(
-        "reference integrator: maximum_step must be >= 0 (0 leaves it unlimited)");
+    throw ReferenceSetupError("simulation.reference.maximum_step",
+                              "must be >= 0 (0 leaves it unlimited)");
+}
+
+/// A library's message (Simbody's span several lines) on one line, runs of blanks as one.
+std::string oneLine(const std::string& text) {
+  std::string line;
+  for (char c : text) {
+    const bool blank = c == ' ' || c == '\n' || c == '\r' || c == '\t';
+    if (!blank)
+      line += c;
+    else if (!line.empty() && line.back() != ' ')
+      line += ' ';
+  }
+  if (!line.empty() && line.back() == ' ') line.pop_back();
+  return line;
 }
 
 std::unique_ptr<SimTK::Integrator> makeIntegrator(ReferenceIntegrator kind,
@@ -109,12 +123,15 @@ void ReferenceSimulator::initialize(double t0, const ObjectState& state) {
   SimTK::State s = impl_->plant.defaultState();
   s.setTime(t0);
   impl_->plant.placeBodies(s, state);
-  impl_->plant.system().realize(s, SimTK::Stage::Position);
-  impl_->plant.system().project(s, impl_->options.constraint_tolerance);
   try {
+    impl_->plant.system().realize(s, SimTK::Stage::Position);
+    impl_->plant.system().project(s, impl_->options.constraint_tolerance);
     impl_->integrator.initialize(s);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("ReferenceSimulator: initialization failed: ") + e.what());
+  } catch (const SimTK::Exception::Base& e) {
+    throw ReferenceSetupError("simulation.reference",
+                              "Simbody cannot start the reference plant at the initial state "
+                              "with these settings: " +
+                                  oneLine(e.what()));
   }
   impl_->initialized = true;
 }

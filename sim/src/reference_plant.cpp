@@ -1,6 +1,8 @@
 // The Simbody reference (reference/) as a plant.
+#include "coop/io/input_error.hpp"
 #include "coop/reference/reference_simulator.hpp"
 #include "coop/sim/plant.hpp"
+#include "coop/sim/simulation.hpp"
 
 namespace coop::sim {
 
@@ -43,6 +45,19 @@ std::unique_ptr<Plant> makePlant(PlantKind kind, const CooperativeModel& model,
                                  const ReferencePlantOptions& reference) {
   if (kind == PlantKind::Reduced) return std::make_unique<ReducedPlant>(model, reduced);
   return std::make_unique<ReferencePlant>(model, reference);
+}
+
+std::unique_ptr<Plant> makeScenarioPlant(PlantKind kind, const ClosedLoopScenario& scenario,
+                                         const std::string& file) {
+  try {
+    std::unique_ptr<Plant> plant =
+        makePlant(kind, scenario.model, scenario.simulation.reduced, scenario.simulation.reference);
+    plant->setInputFunction([](double, const ObjectState&, CooperativeInput&) {});
+    plant->initialize(scenario.simulation.start_time, scenario.simulation.initial_state);
+    return plant;
+  } catch (const ReferenceSetupError& e) {
+    throw io::InputError(file, e.key(), e.reason());
+  }
 }
 
 }  // namespace coop::sim

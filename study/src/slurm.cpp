@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "coop/io/input_error.hpp"
 #include "coop/sim/output.hpp"
@@ -31,13 +33,51 @@ void requirePlain(const std::string& value, const std::string& option) {
                          "'" + value + "': only letters, digits and _ - . : , are accepted");
 }
 
+/// A time limit as sbatch reads it: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS (each
+/// field a whole number of at most 9 digits; a field after the first below 60, the hours after
+/// a day count below 24), or UNLIMITED / INFINITE.
+void requireSlurmTime(const std::string& value, const std::string& option) {
+  if (value.empty() || value == "UNLIMITED" || value == "INFINITE") return;
+  const auto refuse = [&] {
+    throw io::InputError(
+        option, "",
+        "'" + value +
+            "': expected a time limit MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or "
+            "D-HH:MM:SS (whole numbers; hours after D- below 24, minutes and seconds "
+            "below 60)");
+  };
+  std::vector<std::string> fields;
+  const std::size_t dash = value.find('-');
+  std::string rest = dash == std::string::npos ? value : value.substr(dash + 1);
+  for (std::size_t start = 0;;) {
+    const std::size_t colon = rest.find(':', start);
+    fields.push_back(rest.substr(start, colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (dash != std::string::npos) fields.insert(fields.begin(), value.substr(0, dash));
+  std::vector<long> numbers;
+  for (const std::string& f : fields) {
+    if (f.empty() || f.size() > 9 || !std::all_of(f.begin(), f.end(), [](char c) {
+          return std::isdigit(static_cast<unsigned char>(c));
+        }))
+      refuse();
+    numbers.push_back(std::stol(f));
+  }
+  const std::size_t first_below_60 = dash == std::string::npos ? 1 : 2;
+  if (fields.size() > (dash == std::string::npos ? 3u : 4u)) refuse();
+  if (dash != std::string::npos && numbers[1] >= 24) refuse();
+  for (std::size_t i = first_below_60; i < numbers.size(); ++i)
+    if (numbers[i] >= 60) refuse();
+}
+
 }  // namespace
 
 std::vector<std::string> writeSlurmScripts(const std::string& directory, SlurmOptions o) {
-  const RunDirectory rd = openRunDirectory(directory);
   if (o.array_size == 0) throw io::InputError("--array-size", "", "must be >= 1");
   requirePlain(o.partition, "--partition");
-  requirePlain(o.time, "--time");
+  requireSlurmTime(o.time, "--time");
+  const RunDirectory rd = openRunDirectory(directory);
   const std::size_t k = std::max<std::size_t>(1, std::min(o.array_size, rd.plan.rows.size()));
   const std::string dir = fs::absolute(directory).lexically_normal().string();
   const std::string coop = shellQuoted(o.coop_binary);

@@ -313,8 +313,7 @@ GoldenTrajectory simulateScenario(const GoldenCase& c, const std::string& direct
   const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(path);
   const std::string where = (fs::path(directory) / "manifest.json").string();
   const long stride = sampleStride(scenario, c.rate, where, "cases." + c.name + ".sampling.rate");
-  auto plant = sim::makePlant(plantKind(c.plant, where), scenario.model,
-                              scenario.simulation.reduced, scenario.simulation.reference);
+  auto plant = sim::makeScenarioPlant(plantKind(c.plant, where), scenario, path);
   sim::RunOptions options;
   options.duration = until < 0.0 ? c.duration : std::min(until, c.duration);
   options.noise = false;
@@ -554,7 +553,8 @@ GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string&
                             const GoldenRecordOptions& options) {
   if (!fs::is_regular_file(scenario_path)) throw io::InputError(scenario_path, "", "is not a file");
   const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(scenario_path);
-  plantKind(options.plant, "--plant");
+  // What the plant refuses (e.g. Simbody), before anything is simulated or written.
+  sim::makeScenarioPlant(plantKind(options.plant, "--plant"), scenario, scenario_path);
   if (!(options.rate > 0.0)) throw io::InputError("--rate", "", "must be positive");
   sampleStride(scenario, options.rate, "--rate", "");
   if (options.duration >= 0.0 && !(options.duration > 0.0))

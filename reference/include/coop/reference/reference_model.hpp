@@ -23,11 +23,28 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "coop/model/cooperative.hpp"
 
 namespace coop {
+
+/// What the Simbody reference cannot represent or start, found before the first step: a model
+/// (a non-physical inertia), an integrator setting, or an initial state Simbody's projection or
+/// integrator refuses. `key()` names the scenario key (e.g. "object.inertia",
+/// "simulation.reference"), `reason()` says why on one line; callers that read a scenario
+/// report it as bad input (coop::sim::makeScenarioPlant).
+class ReferenceSetupError : public std::invalid_argument {
+ public:
+  ReferenceSetupError(const std::string& key, const std::string& reason);
+  const std::string& key() const { return key_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string key_, reason_;
+};
 
 /// Largest constraint violations over all welds (each a max-abs over the weld's 6 equations:
 /// 3 orientation rows, dimensionless ~ rad, then 3 position rows in m, or their derivatives).

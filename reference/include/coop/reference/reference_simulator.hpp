@@ -52,7 +52,8 @@ struct ReferenceIntegratorStatistics {
 class ReferenceSimulator {
  public:
   /// Builds the Simbody closed chain for `model` (object, N EE bodies, N welds, the impedance
-  /// forces of Eq. 7) and its integrator.
+  /// forces of Eq. 7) and its integrator. Throws ReferenceSetupError for a non-physical inertia
+  /// or an invalid option.
   /// @pre `model` was validated by makeCooperativeModel.
   ReferenceSimulator(const CooperativeModel& model,
                      const ReferenceIntegratorOptions& options = ReferenceIntegratorOptions());
@@ -72,7 +73,8 @@ class ReferenceSimulator {
   /// The inputs as a function of (t, object state). May be replaced between advanceTo calls.
   void setInputFunction(InputFunction inputs);
   /// Starts at time t0 with the object at `state` and every EE body on its weld (Eq. 8-9).
-  /// Needs an input function. Throws std::invalid_argument for a bad state.
+  /// Needs an input function. Throws std::invalid_argument for a bad state, ReferenceSetupError
+  /// when Simbody cannot start from it (projection onto the welds or the integrator's start).
   void initialize(double t0, const ObjectState& state);
   /// Integrates to time t (t >= getTime()). Throws std::runtime_error when the integrator
   /// fails or the state becomes non-finite, std::logic_error before initialize().

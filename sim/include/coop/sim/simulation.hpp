@@ -75,6 +75,14 @@ struct ClosedLoopScenario {
   }
 };
 
+/// The plant of `kind` for `scenario` (read from `file`), started once at the scenario's
+/// initial state (simulation.start_time, simulation.initial_state) with zero inputs: what the
+/// plant cannot represent or start (coop::ReferenceSetupError: a non-physical inertia, a
+/// setting or an initial state Simbody refuses) is an io::InputError naming `file`, the key and
+/// the reason, thrown before anything runs or is written. runClosedLoop starts it again.
+std::unique_ptr<Plant> makeScenarioPlant(PlantKind kind, const ClosedLoopScenario& scenario,
+                                         const std::string& file);
+
 const char* taskTypeName(TaskType type);
 const char* contactTypeName(ContactType type);
 
