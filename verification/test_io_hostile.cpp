@@ -72,6 +72,15 @@ fs::path stagingIn(const fs::path& out) {
   return {};
 }
 
+/// A thread joined when it goes out of scope, also when a REQUIRE throws before the join (a
+/// joinable std::thread's destructor would end the whole test run).
+struct JoinedThread {
+  std::thread thread;
+  ~JoinedThread() {
+    if (thread.joinable()) thread.join();
+  }
+};
+
 /// Sends `signal` to `pid` once `ready()` holds (polled every 20 ms, at most 60 s).
 std::thread signalWhen(int pid, int signal, std::function<bool()> ready) {
   return std::thread([pid, signal, ready] {
@@ -194,19 +203,19 @@ TEST_CASE("hostile: an interrupted coop simulate keeps a whole set marked incomp
   };
 
   SECTION("during the integration (SIGINT)") {
-    std::thread killer;
+    JoinedThread killer;
     const auto start = std::chrono::steady_clock::now();
     const CommandResult run =
         runCoop({"simulate", paperScenarioPath(), "--out", out.string(), "--duration", "1000",
                  "--noise", "off"},
                 {}, "", [&](int pid) {
-                  killer = signalWhen(pid, SIGINT, [&] {
+                  killer.thread = signalWhen(pid, SIGINT, [&] {
                     const bool started = !stagingIn(out).empty();
                     if (started) std::this_thread::sleep_for(std::chrono::milliseconds(300));
                     return started;
                   });
                 });
-    killer.join();
+    killer.thread.join();
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
     checkIncompleteSet(run, SIGINT, "interrupted by SIGINT at t = ");
     CHECK_THAT(slurp(out / "trajectory.csv"), Catch::Matchers::Contains("# INCOMPLETE"));
@@ -218,18 +227,18 @@ TEST_CASE("hostile: an interrupted coop simulate keeps a whole set marked incomp
     fs::create_directories(bin);
     std::ofstream(bin / "gnuplot") << "#!/bin/sh\ntouch drawing\nexec sleep 60\n";
     fs::permissions(bin / "gnuplot", fs::perms::owner_all);
-    std::thread killer;
+    JoinedThread killer;
     const auto start = std::chrono::steady_clock::now();
     const CommandResult run =
         runCoop({"simulate", paperScenarioPath(), "--out", out.string(), "--duration", "0.3",
                  "--noise", "off"},
                 {"PATH=" + bin.string() + ":/usr/bin:/bin"}, "", [&](int pid) {
-                  killer = signalWhen(pid, SIGTERM, [&] {
+                  killer.thread = signalWhen(pid, SIGTERM, [&] {
                     const fs::path staging = stagingIn(out);
                     return !staging.empty() && fs::exists(staging / "drawing");
                   });
                 });
-    killer.join();
+    killer.thread.join();
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(30));
     checkIncompleteSet(run, SIGTERM, "interrupted by SIGTERM while drawing the figures");
     CHECK(slurp(out / "summary.json") != previous_summary);
