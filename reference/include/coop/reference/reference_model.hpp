@@ -38,8 +38,11 @@ namespace coop {
 /// report it as bad input (coop::sim::makeScenarioPlant).
 class ReferenceSetupError : public std::invalid_argument {
  public:
+  /// what() is "key: reason".
   ReferenceSetupError(const std::string& key, const std::string& reason);
+  /// The scenario key, e.g. "object.inertia".
   const std::string& key() const { return key_; }
+  /// Why, on one line.
   const std::string& reason() const { return reason_; }
 
  private:
