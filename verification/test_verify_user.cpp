@@ -140,6 +140,12 @@ TEST_CASE("verify: a wrong model under test fails the comparisons with independe
     CHECK_FALSE(r.passed);
     CHECK(r.worst_error > 1e-4);
   }
+  // The closed loop on the reduced plant (the wrong model) against the reference plant (the
+  // scenario's): the tool's {C} position and wrench differ by far more than the tolerances.
+  const CheckResult plants = checkClosedLoopPlants(context);
+  show(plants);
+  CHECK_FALSE(plants.passed);
+  CHECK(plants.worst_error > 10.0);
   // Self-consistency of the model (its own H and C) does not see a wrong parameter: it passes.
   const CheckResult skew = checkCoriolisSkewSymmetry(context);
   show(skew);

@@ -140,11 +140,12 @@ CheckResult checkClosedLoopPlants(const CheckContext& context) {
   const CheckedScenario checked = checkedScenario(context);
   const sim::ClosedLoopScenario& scenario = checked.scenario;
   r.compared = checked.label +
-               ", noise off, controller at its rate: the tool position p_t and the "
-               "tool wrench h_e at every control step, reduced plant vs reference plant";
+               ", noise off, controller at its rate: the tool position ^C p_t and the "
+               "tool wrench ^C h_e in the task frame {C} at every control step, reduced plant "
+               "vs reference plant";
   r.metric =
-      "max over steps of max(|dp_t|_inf / 1e-6 m, |dh_e|_inf / 1e-4 N): each difference as a "
-      "fraction of its tolerance";
+      "max over steps of max(|d ^C p_t|_inf / 1e-6 m, |d ^C h_e|_inf / 1e-4 N): each "
+      "difference in {C} as a fraction of its tolerance";
   r.unit = "fraction of tolerance";
   r.tolerance = 1.0;
   // Full: 30 s (the reference plant runs the 200 s scenario in about 4 minutes, too long for
@@ -158,11 +159,12 @@ CheckResult checkClosedLoopPlants(const CheckContext& context) {
   if (!reference.result.complete) r.notes.push_back("reference run: " + reference.result.failure);
   const std::size_t n = std::min(reduced.steps.size(), reference.steps.size());
   double worst_position = 0.0, worst_force = 0.0, worst_position_at = 0.0, worst_force_at = 0.0;
-  FigureSeries position_trace{"|dp_t|_inf [m]", {}, {}}, force_trace{"|dh_e|_inf [N]", {}, {}};
+  FigureSeries position_trace{"|d ^C p_t|_inf [m]", {}, {}},
+      force_trace{"|d ^C h_e|_inf [N]", {}, {}};
   for (std::size_t k = 0; k < n; ++k) {
     const sim::TrajectorySample &a = reduced.steps[k], &b = reference.steps[k];
-    const double dp = (a.tool_position - b.tool_position).cwiseAbs().maxCoeff();
-    const double df = (a.tool_wrench - b.tool_wrench).cwiseAbs().maxCoeff();
+    const double dp = (a.tool_position_C - b.tool_position_C).cwiseAbs().maxCoeff();
+    const double df = (a.tool_wrench_C - b.tool_wrench_C).cwiseAbs().maxCoeff();
     if (dp > worst_position || !std::isfinite(dp)) worst_position = dp, worst_position_at = a.t;
     if (df > worst_force || !std::isfinite(df)) worst_force = df, worst_force_at = a.t;
     position_trace.x.push_back(a.t);
@@ -180,14 +182,14 @@ CheckResult checkClosedLoopPlants(const CheckContext& context) {
                    ? "tool position, t = " + seconds(worst_position_at)
                    : "h_e, t = " + seconds(worst_force_at);
   r.addRow("simulated time", seconds(duration) + (context.quick ? " (quick)" : ""));
-  r.addRow("max tool position difference",
+  r.addRow("max tool position difference in {C}",
            sci(worst_position) + " m at t = " + seconds(worst_position_at) + " (tolerance 1e-6 m)");
-  r.addRow("max h_e difference",
+  r.addRow("max h_e difference in {C}",
            sci(worst_force) + " N at t = " + seconds(worst_force_at) + " (tolerance 1e-4 N)");
   r.addRow("reference weld error (max)", sci(reference.result.metrics.max_constraint_error));
-  r.addRow("tool x at the end (reduced / reference)",
-           sci(reduced.steps.empty() ? 0.0 : reduced.steps.back().tool_position.x()) + " / " +
-               sci(reference.steps.empty() ? 0.0 : reference.steps.back().tool_position.x()) +
+  r.addRow("tool ^C x at the end (reduced / reference)",
+           sci(reduced.steps.empty() ? 0.0 : reduced.steps.back().tool_position_C.x()) + " / " +
+               sci(reference.steps.empty() ? 0.0 : reference.steps.back().tool_position_C.x()) +
                " m");
   r.addRow("wall time (reduced / reference)",
            seconds(reduced.result.wall_seconds) + " / " + seconds(reference.result.wall_seconds));
@@ -197,8 +199,8 @@ CheckResult checkClosedLoopPlants(const CheckContext& context) {
         "takes about 4 minutes for 200 s, beyond the full report's 10-minute budget with the "
         "other checks.");
   for (auto [id, title, series] :
-       {std::make_tuple("position", "Plant difference: tool position", &position_trace),
-        std::make_tuple("force", "Plant difference: tool wrench h_e", &force_trace)}) {
+       {std::make_tuple("position", "Plant difference: tool position in {C}", &position_trace),
+        std::make_tuple("force", "Plant difference: tool wrench h_e in {C}", &force_trace)}) {
     Figure f;
     f.id = std::string("difference-") + id;
     f.title = title;
