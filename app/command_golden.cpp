@@ -22,7 +22,6 @@
 #include "commands.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/io/progress.hpp"
-#include "coop/io/sha256.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/sim/run_limits.hpp"
 #include "coop/verification/check.hpp"
@@ -137,7 +136,7 @@ void runUpdate(const std::string& directory, const std::vector<std::string>& nam
     for (const std::string& name : names) selected = selected || name == c.name;
     if (!selected) continue;
     if (c.kind == "scenario")
-      c.scenario_sha256 = coop::io::sha256OfFile(
+      c.scenario_sha256 = v::scenarioInputsSha256(
           (std::filesystem::path(directory) / c.scenario).lexically_normal().string());
     const std::string record_command = c.command;
     stamp(c, record_command.empty() ? "coop golden update" : record_command);

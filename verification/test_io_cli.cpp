@@ -342,6 +342,33 @@ TEST_CASE("CLI: coop golden record, check, update on a user's scenario", "[io][c
   CHECK(xml.find("failures=\"2\"") != std::string::npos);
 }
 
+TEST_CASE("CLI: coop golden: an edited trajectory CSV is a changed scenario", "[io][cli][golden]") {
+  ScratchDirectory dir;
+  const std::string scenario = dir.path() + "/trajectory_line_2arms.yaml";
+  const std::string csv_path = dir.path() + "/trajectory_line_2arms.csv";
+  std::filesystem::copy(fixturePath("tasks/trajectory_line_2arms.yaml"), scenario);
+  std::filesystem::copy(fixturePath("tasks/trajectory_line_2arms.csv"), csv_path);
+  const std::string golden = dir.path() + "/golden";
+  const CommandResult recorded = runCoop({"golden", "record", scenario, "--dir", golden,
+                                          "--plant", "reduced", "--duration", "1"});
+  INFO(recorded.out << recorded.err);
+  REQUIRE(recorded.exit_code == 0);
+  REQUIRE(runCoop({"golden", "check", golden}).exit_code == 0);
+  // One reference value of the CSV changed, the scenario file itself not.
+  std::string csv = readWholeFile(csv_path);
+  const std::string row = "\n0.5,0,-0.00225,";
+  REQUIRE(csv.find(row) != std::string::npos);
+  csv.replace(csv.find(row), row.size(), "\n0.5,0,-0.00235,");
+  std::ofstream(csv_path) << csv;
+  const CommandResult changed = runCoop({"golden", "check", golden});
+  INFO(changed.out << changed.err);
+  CHECK(changed.exit_code == 1);
+  CHECK(changed.out.find("trajectory_line_2arms: CHANGED scenario") != std::string::npos);
+  // update re-records it with the new inputs' SHA-256: check passes again.
+  REQUIRE(runCoop({"golden", "update", golden}).exit_code == 0);
+  CHECK(runCoop({"golden", "check", golden}).exit_code == 0);
+}
+
 TEST_CASE("CLI: coop golden and coop verify refuse bad input with one line, exit 2",
           "[io][cli][golden]") {
   ScratchDirectory dir;

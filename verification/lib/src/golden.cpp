@@ -15,6 +15,7 @@
 #include "check_util.hpp"
 #include "coop/io/input_error.hpp"
 #include "coop/io/sha256.hpp"
+#include "coop/io/yaml_read.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/sim/plant.hpp"
 #include "coop/sim/scenario_sections.hpp"
@@ -549,6 +550,13 @@ std::vector<GoldenCase> generateGoldenCases(const std::string& directory) {
   return cases;
 }
 
+std::string scenarioInputsSha256(const std::string& scenario_path) {
+  const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(scenario_path);
+  if (scenario.task_type != sim::TaskType::Trajectory) return io::sha256OfFile(scenario_path);
+  return io::sha256Hex(io::readInputFile(scenario_path) +
+                       io::readInputFile(scenario.trajectory_file));
+}
+
 GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string& directory,
                             const GoldenRecordOptions& options) {
   if (!fs::is_regular_file(scenario_path)) throw io::InputError(scenario_path, "", "is not a file");
@@ -565,7 +573,7 @@ GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string&
     throw io::InputError("--name", "", "'" + c.name + "' cannot name a CSV file");
   c.kind = "scenario";
   c.scenario = fs::relative(fs::absolute(scenario_path), fs::absolute(directory)).generic_string();
-  c.scenario_sha256 = io::sha256OfFile(scenario_path);
+  c.scenario_sha256 = scenarioInputsSha256(scenario_path);
   c.plant = options.plant;
   c.duration = options.duration > 0.0 ? std::min(options.duration, scenario.simulation.duration)
                                       : scenario.simulation.duration;
@@ -746,7 +754,11 @@ GoldenCaseOutcome checkGoldenCase(const GoldenSet& set, std::size_t index,
     const std::string path = (fs::path(directory) / c.scenario).lexically_normal().string();
     if (!fs::is_regular_file(path))
       throw io::InputError(path, "", "is not a file (the scenario of golden case " + c.name + ")");
-    outcome.current_sha256 = io::sha256OfFile(path);
+    try {
+      outcome.current_sha256 = scenarioInputsSha256(path);
+    } catch (const io::InputError&) {  // it loaded when recorded: its inputs changed
+      outcome.current_sha256 = io::sha256OfFile(path);
+    }
     if (outcome.current_sha256 != c.scenario_sha256) {
       outcome.status = GoldenCaseOutcome::Status::ScenarioChanged;
       return outcome;

@@ -67,7 +67,7 @@ struct GoldenCase {
   std::string description;          ///< one line for humans
   std::string kind;                 ///< "scenario" or "smooth_input"
   std::string scenario;             ///< scenario: path relative to the manifest's directory
-  std::string scenario_sha256;      ///< scenario: SHA-256 of the file when recorded
+  std::string scenario_sha256;      ///< scenario: scenarioInputsSha256 when recorded
   std::string plant = "reference";  ///< scenario: "reference" or "reduced"
   double duration = 0.0;            ///< [s]
   double rate = 0.0;                ///< rows per second [Hz]
@@ -96,6 +96,11 @@ struct GoldenRecordOptions {
 /// Throws coop::io::InputError naming the file or option and the reason.
 GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string& directory,
                             const GoldenRecordOptions& options);
+
+/// The SHA-256 a scenario case records: of the scenario file's bytes; for a `trajectory` task,
+/// of the file's bytes followed by its CSV file's (an edited CSV is a changed scenario too).
+/// Throws coop::io::InputError when the file cannot be read or does not load.
+std::string scenarioInputsSha256(const std::string& scenario_path);
 
 /// Simulates a case up to `until` seconds (< 0: the case's duration); a scenario case's file is
 /// found relative to `directory`.
