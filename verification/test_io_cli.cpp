@@ -349,8 +349,8 @@ TEST_CASE("CLI: coop golden: an edited trajectory CSV is a changed scenario", "[
   std::filesystem::copy(fixturePath("tasks/trajectory_line_2arms.yaml"), scenario);
   std::filesystem::copy(fixturePath("tasks/trajectory_line_2arms.csv"), csv_path);
   const std::string golden = dir.path() + "/golden";
-  const CommandResult recorded = runCoop({"golden", "record", scenario, "--dir", golden,
-                                          "--plant", "reduced", "--duration", "1"});
+  const CommandResult recorded = runCoop(
+      {"golden", "record", scenario, "--dir", golden, "--plant", "reduced", "--duration", "1"});
   INFO(recorded.out << recorded.err);
   REQUIRE(recorded.exit_code == 0);
   REQUIRE(runCoop({"golden", "check", golden}).exit_code == 0);

@@ -91,7 +91,7 @@ TEST_CASE("verify: the checks follow the scenario's task (Theorem 1, acceptance,
   CHECK(theorem1.samples > 0);
   CHECK(theorem1.passed);
   // The states are drawn over the task's workspace: the bounding box of its reference path.
-  CHECK(regulation.position_spread == Approx(0.1));  // a 0.1 m lift: the floor of 0.1 m
+  CHECK(regulation.position_spread == Approx(0.1));      // a 0.1 m lift: the floor of 0.1 m
   CHECK(regulation.wrench_scale == Approx(4.0 * 9.81));  // no force reference: the weight
   {
     std::ifstream in(fixturePath("verify/regulation_2arms.yaml"));
