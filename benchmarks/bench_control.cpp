@@ -7,6 +7,7 @@
 //   build/coop_bench --benchmark_filter=Control
 //   build/coop_bench --benchmark_filter=Scenario     (the reference takes minutes)
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <string>
@@ -81,6 +82,14 @@ void BM_Scenario(benchmark::State& st) {
   sim::RunOptions options;
   options.noise = false;
   double simulated = 0.0, wall = 0.0;
+  // The page faults of the repetition (mostly the first touch of the recording: a process's
+  // first repetitions pay them, docs/performance.md "The recording").
+  const auto minorFaults = [] {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_minflt);
+  };
+  const double faults_before = minorFaults();
   for (auto _ : st) {
     auto plant = sim::makePlant(kind, s.model, s.simulation.reduced, s.simulation.reference);
     const sim::RunResult r = sim::runClosedLoop(s, *plant, options);
@@ -91,6 +100,7 @@ void BM_Scenario(benchmark::State& st) {
     simulated = r.end_time - s.simulation.start_time;
     wall = r.wall_seconds;
   }
+  st.counters["page_faults"] = minorFaults() - faults_before;
   st.counters["simulated_s"] = simulated;
   st.counters["real_time_factor"] = wall > 0.0 ? simulated / wall : 0.0;
   st.SetLabel(sim::plantName(kind));

@@ -13,6 +13,7 @@
 #include "coop/control/environment.hpp"
 #include "coop/control/task.hpp"
 #include "coop/io/input_error.hpp"
+#include "coop/sim/output.hpp"
 #include "coop/sim/scenario_sections.hpp"
 #include "test_control_support.hpp"
 
@@ -360,9 +361,12 @@ TEST_CASE("Waypoint segments ended by a condition on the tool position", "[contr
   probe.update(t0 + 0.6, tool(0.0));
   const Vec3 reference_at_end = probe.reference().pose.p;
   CHECK(reference_at_end.y() > reference_before.y());
+  CHECK(s.legEnd(0) == control::LegEnd::Running);
   CHECK(s.update(t0 + 0.6, tool(0.00031)));
   CHECK(s.legIndex() == 1);
   CHECK(s.endedByCondition(0));
+  CHECK(s.legEnd(0) == control::LegEnd::Condition);
+  CHECK(s.legEnd(1) == control::LegEnd::Running);
   CHECK(s.segmentStart() == Approx(t0 + 0.6));
   CHECK(s.forceAxes()[1]);
   CHECK(s.reference().wrench[1] == 10.0);
@@ -374,6 +378,7 @@ TEST_CASE("Waypoint segments ended by a condition on the tool position", "[contr
   CHECK(s.update(t0 + 1.6, tool(0.002)));
   CHECK(s.legIndex() == 2);
   CHECK_FALSE(s.endedByCondition(1));
+  CHECK(s.legEnd(1) == control::LegEnd::Duration);
   CHECK(s.segmentStart() == Approx(t0 + 1.6));
   // The retract (last) ends within 1 mm of its target: the reference pose of that moment is
   // held from then on, at rest.
@@ -381,6 +386,7 @@ TEST_CASE("Waypoint segments ended by a condition on the tool position", "[contr
   CHECK_FALSE(s.endedByCondition(2));
   CHECK_FALSE(s.update(t0 + 2.0, tool(-0.0095)));
   CHECK(s.endedByCondition(2));
+  CHECK(s.legEnd(2) == control::LegEnd::Condition);
   const Vec3 held = s.reference().pose.p;
   CHECK(held.y() > -0.01 + 1e-4);  // stopped short of the target
   s.update(t0 + 5.0, tool(-0.0095));
@@ -391,7 +397,49 @@ TEST_CASE("Waypoint segments ended by a condition on the tool position", "[contr
   CHECK_FALSE(timeout.update(t0 + 1.999, tool(-0.001)));
   CHECK(timeout.update(t0 + 2.0, tool(-0.001)));
   CHECK_FALSE(timeout.endedByCondition(0));
+  CHECK(timeout.legEnd(0) == control::LegEnd::Duration);
   CHECK((timeout.reference().pose.p - Vec3(0, 0.002, 0)).norm() < 1e-15);
+  // The last segment (the retract, its condition never holding) ends by its duration, at
+  // t0 + 2 + 1 + 1: running before, its end held after.
+  timeout.update(t0 + 3.999, tool(-0.001));
+  CHECK(timeout.legIndex() == 2);
+  CHECK(timeout.legEnd(2) == control::LegEnd::Running);
+  timeout.update(t0 + 4.0, tool(-0.001));
+  CHECK(timeout.legEnd(2) == control::LegEnd::Duration);
+  // The raster: the plunge ends by its duration, its legs at their position limits.
+  control::RasterTaskParameters raster;
+  control::RasterTaskSupervisor r(raster, Pose{});
+  r.update(raster.plunge_duration + 1e-9, Vec3::Zero());
+  r.update(raster.plunge_duration + 0.1, Vec3(raster.x_min - 0.01, 0, 0));
+  REQUIRE(r.legIndex() == 2);
+  CHECK(r.legEnd(0) == control::LegEnd::Duration);
+  CHECK(r.legEnd(1) == control::LegEnd::Condition);
+  CHECK(r.legEnd(2) == control::LegEnd::Running);
+}
+
+TEST_CASE("summary.json says how each segment ended", "[control][sim][until]") {
+  // The floor press with an approach that ends at contact (the tool below the floor, ^C y > 0).
+  // (Its own file: the variant() of this fixture is rewritten by a test that may run beside.)
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "coop_tasks_summary_ended_by.yaml";
+  std::ofstream(file) << replaced(
+      fileText(taskFixture("floor_press_2arms.yaml")), "{duration: 1.0, position: [0, 0.0005, 0]}",
+      "{duration: 1.0, position: [0, 0.0005, 0], until: {axis: y, above: 0.0}}");
+  const ClosedLoopScenario s = loadClosedLoopScenario(file.string());
+  const Recorded r = run(s, PlantKind::Reduced, 3.0);
+  REQUIRE(r.result.complete);
+  const auto legs = summaryJson(s, r.result, {"test"}, {}, "")["force_tracking"]["legs"];
+  REQUIRE(legs.size() == 3);
+  CHECK(legs[0]["ended_by"] == "condition");
+  CHECK(legs[0]["end_s"].get<double>() < 1.0);
+  CHECK(legs[1]["ended_by"] == "duration");  // 1.5 s, no condition
+  CHECK(legs[2]["ended_by"] == "running");   // 3 s long, the run stopped at 3 s
+  // Without the condition the approach lasts its second.
+  const ClosedLoopScenario plain = loadClosedLoopScenario(taskFixture("floor_press_2arms.yaml"));
+  const Recorded p = run(plain, PlantKind::Reduced, 3.0);
+  const auto plain_legs = summaryJson(plain, p.result, {"test"}, {}, "")["force_tracking"]["legs"];
+  CHECK(plain_legs[0]["ended_by"] == "duration");
+  CHECK(plain_legs[0]["end_s"].get<double>() == Approx(1.0).margin(1e-9));
 }
 
 TEST_CASE("Bad segment end conditions are refused naming the key", "[control][scenario][until]") {

@@ -229,6 +229,57 @@ TEST_CASE(
   requireInputError([&] { collectSweep(one); });
 }
 
+TEST_CASE(
+    "A trajectory base: its CSV is found beside the base, copied into the run directory and "
+    "covered by each run's SHA-256",
+    "[study]") {
+  ScratchDirectory dir;
+  // The base and its CSV in a folder of their own, the sweep file elsewhere: neither the
+  // sweep's folder nor the current directory holds the CSV.
+  const fs::path data = fs::path(dir.path()) / "data";
+  fs::create_directories(data);
+  for (const char* name : {"trajectory_line_2arms.yaml", "trajectory_line_2arms.csv"})
+    fs::copy_file(io::test::fixturePath(std::string("tasks/") + name), data / name);
+  fs::create_directories(fs::path(dir.path()) / "study");
+  const std::string path =
+      dir.writeText("study/sweep.yaml",
+                    "base: ../data/trajectory_line_2arms.yaml\nduration: 0.05\n"
+                    "axes:\n  - {key: object.mass, change: relative, values: [1.0, 1.1]}\n");
+  const Sweep sweep = loadSweep(path);
+  CHECK(sweep.trajectory_file == (data / "trajectory_line_2arms.csv").string());
+  const RunSpec run = deriveRun(sweep, 0);
+  const std::string csv = fileText(data / "trajectory_line_2arms.csv");
+  CHECK(run.sha256 == io::sha256Hex(run.text + csv));
+  CHECK(run.sha256 != io::sha256Hex(run.text));
+  CHECK(run.text.find("file: trajectory_line_2arms.csv") != std::string::npos);
+
+  const std::string out = dir.path() + "/runs";
+  std::size_t runs = 0;
+  REQUIRE(planSweep(path, out, runs));
+  CHECK(fileText(fs::path(out) / "base_trajectory.csv") == csv);
+  const std::string run1_sha256 = deriveRun(sweep, 1).sha256;
+  // The original CSV moved away: the run directory's copy is what the runs read.
+  fs::rename(data / "trajectory_line_2arms.csv", data / "moved.csv");
+  CHECK(runSweep(out, 1, Shard{}).ran == 2);
+  const auto summary =
+      nlohmann::ordered_json::parse(fileText(fs::path(runFolder(out, 1)) / "summary.json"));
+  CHECK(summary["complete"].get<bool>());
+  CHECK(summary["sweep_run"]["scenario_sha256"].get<std::string>() == run1_sha256);
+  // An edited copy: every run's SHA-256 differs from the plan's, refused.
+  fs::remove(fs::path(runFolder(out, 0)) / "summary.json");
+  std::ofstream(fs::path(out) / "base_trajectory.csv", std::ios::app) << "# edited\n";
+  const io::InputError edited = requireInputError([&] { runSweep(out, 1, Shard{}); });
+  CHECK(edited.reason().find("differs from the plan's") != std::string::npos);
+
+  // task.file cannot be swept or set.
+  fs::rename(data / "moved.csv", data / "trajectory_line_2arms.csv");
+  const std::string set_file =
+      dir.writeText("study/set_file.yaml",
+                    "base: ../data/trajectory_line_2arms.yaml\nset: {task.file: other.csv}\n");
+  const io::InputError e = requireInputError([&] { loadSweep(set_file); });
+  CHECK(e.key() == "run 0: task.file");
+}
+
 TEST_CASE("Slurm scripts: an array of K shards and a collection after it", "[study][slurm]") {
   ScratchDirectory dir;
   const std::string path =

@@ -21,6 +21,18 @@ void validate(const RasterTaskParameters& p) {
   if (p.z_step <= 0.0) throw std::invalid_argument("task.z_step: must be positive");
 }
 
+const char* legEndName(LegEnd end) {
+  switch (end) {
+    case LegEnd::Running:
+      return "running";
+    case LegEnd::Duration:
+      return "duration";
+    case LegEnd::Condition:
+      return "condition";
+  }
+  return "?";
+}
+
 const char* phaseName(RasterPhase phase) {
   switch (phase) {
     case RasterPhase::Plunge:
@@ -141,6 +153,7 @@ WaypointTaskSupervisor::WaypointTaskSupervisor(const WaypointTaskParameters& par
       force_axes_(initial_force_axes),
       ended_by_condition_(parameters.segments.size(), 0) {
   validate(parameters_);
+  time_ = t0;
   enter(0, t0, initial_tool_C);
   interpolate(t0);
 }
@@ -175,7 +188,15 @@ void WaypointTaskSupervisor::interpolate(double t) {
   reference_.acceleration << (law[2] / (T * T)) * dp, (law[2] / (T * T)) * theta_u;
 }
 
+LegEnd WaypointTaskSupervisor::legEnd(int k) const {
+  if (endedByCondition(k)) return LegEnd::Condition;
+  if (k < segment_) return LegEnd::Duration;
+  const double end = start_time_ + parameters_.segments[static_cast<std::size_t>(k)].duration;
+  return k == segment_ && time_ >= end - 1e-12 ? LegEnd::Duration : LegEnd::Running;
+}
+
 bool WaypointTaskSupervisor::update(double t, const Motion& tool_C) {
+  time_ = t;
   bool event = false;
   const std::size_t n = parameters_.segments.size();
   // Ends by duration (several segments may end within one period).

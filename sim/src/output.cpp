@@ -543,7 +543,8 @@ nlohmann::ordered_json summaryJson(const ClosedLoopScenario& s, const RunResult&
            l.reference[5]}},
          {"max_force_error_C", l.max_force_error},
          {"max_position_error_C_m", l.max_position_error},
-         {"position_settling_time_s", l.position_settling_time}});
+         {"position_settling_time_s", l.position_settling_time},
+         {"ended_by", control::legEndName(l.ended_by)}});
   j["force_tracking"] = {{"judged_from_s_after_switch", s.acceptance.force_window}, {"legs", legs}};
   ordered_json pass_z = ordered_json::array();
   for (const LegMetrics& l : m.legs)

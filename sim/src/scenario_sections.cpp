@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "coop/io/sha256.hpp"
+
 namespace coop::sim {
 
 using io::YamlValue;
@@ -193,10 +195,7 @@ void readTrajectoryTask(const YamlValue& v, ClosedLoopScenario& s) {
   const YamlValue file = v.at("file");
   const std::string name = io::readString(file);
   if (name.empty()) file.fail("empty file name");
-  namespace fs = std::filesystem;
-  const fs::path given(name);
-  s.trajectory_file =
-      given.is_absolute() ? name : (fs::path(v.file()).parent_path() / given).string();
+  s.trajectory_file = scenarioRelativePath(name, v.file());
   s.trajectory = readTrajectoryCsv(s.trajectory_file);
 }
 
@@ -315,6 +314,17 @@ ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario) {
     throw io::InputError(scenario.path, "", e.what());
   }
   return s;
+}
+
+std::string scenarioRelativePath(const std::string& name, const std::string& scenario_file) {
+  namespace fs = std::filesystem;
+  const fs::path given(name);
+  return given.is_absolute() ? name : (fs::path(scenario_file).parent_path() / given).string();
+}
+
+std::string scenarioInputsSha256(const std::string& yaml_text, const std::string& trajectory_file) {
+  if (trajectory_file.empty()) return io::sha256Hex(yaml_text);
+  return io::sha256Hex(yaml_text + io::readInputFile(trajectory_file));
 }
 
 ClosedLoopScenario loadClosedLoopScenario(const std::string& path) {

@@ -1,8 +1,11 @@
 #include "coop/sim/simulation.hpp"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -85,6 +88,23 @@ std::unique_ptr<control::TaskSupervisor> makeTaskSupervisor(const ClosedLoopScen
 
 namespace {
 
+/// Asks the kernel to back the 2 MiB-aligned part of the not yet touched buffer
+/// [data, data + bytes) with transparent huge pages, so that recording a run first-touches it
+/// in a few faults rather than one per 4 KiB page (docs/performance.md, "The recording").
+/// Ignored where unsupported.
+void adviseHugePages(const void* data, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto first = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (first + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t end = (first + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 /// The tool point's position and velocity (world) from the object state: Eq. 8-9 with the
 /// tool's position, what a contact model needs at every derivative evaluation.
 struct ToolPoint {
@@ -141,6 +161,7 @@ class MetricsObserver final : public ClosedLoopObserver {
     const control::ToolReference& ref = v.task->reference();
     if (v.event) startLeg(v, ref.wrench);
     add(v, ref);
+    if (!m_.legs.empty()) m_.legs.back().ended_by = v.task->legEnd(m_.legs.back().index);
   }
 
   void addInternal(double commanded, double measured) {
@@ -164,6 +185,7 @@ class MetricsObserver final : public ClosedLoopObserver {
 
  private:
   void startLeg(const StepView& v, const Vec6& ref_C) {
+    if (!m_.legs.empty()) m_.legs.back().ended_by = v.task->legEnd(m_.legs.back().index);
     finishLeg();
     LegMetrics leg;
     leg.index = v.task->legIndex();
@@ -297,6 +319,8 @@ class RecordingObserver final : public ClosedLoopObserver {
     result_.samples.reserve(rows);
     result_.num_arms = n_;
     result_.arm_samples.reserve(rows * static_cast<std::size_t>(n_));
+    adviseHugePages(result_.samples.data(), result_.samples.capacity() * sizeof(TrajectorySample));
+    adviseHugePages(result_.arm_samples.data(), result_.arm_samples.capacity() * sizeof(ArmSample));
   }
 
   void onStep(const StepView& v) override {

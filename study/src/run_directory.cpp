@@ -14,6 +14,7 @@
 
 #include "coop/io/scenario.hpp"
 #include "coop/io/sha256.hpp"
+#include "coop/io/yaml_read.hpp"
 #include "coop/sim/output.hpp"
 #include "coop/sim/scenario_sections.hpp"
 #include "coop/study/summary_path.hpp"
@@ -28,6 +29,7 @@ namespace {
 constexpr const char* kPlanFile = "plan.tsv";
 constexpr const char* kSweepCopy = "sweep.yaml";
 constexpr const char* kBaseCopy = "base.yaml";
+constexpr const char* kTrajectoryCopy = "base_trajectory.csv";  ///< a trajectory base's CSV
 constexpr const char* kPlanTag = "# coop sweep plan:";
 
 using Clock = std::chrono::steady_clock;
@@ -151,6 +153,9 @@ bool planSweep(const std::string& sweep_path, const std::string& directory, std:
     throw std::runtime_error("cannot create the run directory " + directory);
   sim::writeFileAtomically((fs::path(directory) / kSweepCopy).string(), sweep.text);
   sim::writeFileAtomically((fs::path(directory) / kBaseCopy).string(), sweep.base_text);
+  if (!sweep.trajectory_file.empty())
+    sim::writeFileAtomically((fs::path(directory) / kTrajectoryCopy).string(),
+                             io::readInputFile(sweep.trajectory_file));
   sim::writeFileAtomically(plan_path, text);  // last: a plan.tsv means a complete directory
   return true;
 }
@@ -170,7 +175,10 @@ RunDirectory openRunDirectory(const std::string& directory, bool check_runs) {
     throw InputError(base_path, "",
                      "sha256 " + base_sha + " differs from the plan's " + plan.base_sha256 +
                          " (a different base scenario)");
-  Sweep sweep = loadSweep(sweep_path, base_path, check_runs);
+  const std::string trajectory_path = (fs::path(directory) / kTrajectoryCopy).string();
+  std::error_code ec;
+  Sweep sweep = loadSweep(sweep_path, base_path, check_runs,
+                          fs::exists(trajectory_path, ec) ? trajectory_path : "");
   if (sweep.runCount() != plan.rows.size())
     throw InputError(plan_path, "",
                      "the sweep file has " + std::to_string(sweep.runCount()) + " runs, the plan " +
@@ -222,6 +230,8 @@ Sweep deepCopy(const Sweep& sweep) {
   copy.base_text = sweep.base_text;
   copy.base_sha256 = sweep.base_sha256;
   copy.base = io::YamlValue(YAML::Clone(sweep.base.node()), sweep.base.file(), sweep.base.key());
+  copy.trajectory_name = sweep.trajectory_name;
+  copy.trajectory_file = sweep.trajectory_file;
   copy.plant = sweep.plant;
   copy.duration = sweep.duration;
   copy.seed = sweep.seed;

@@ -363,7 +363,35 @@ std::vector<std::string> readMetricList(const YamlValue& list,
 
 }  // namespace
 
-Sweep loadSweep(const std::string& path, const std::string& base_override, bool check_runs) {
+namespace {
+
+/// Whether a scenario document's task is a `trajectory` task.
+/// (yaml-cpp: a missing key gives an invalid node, on which only IsDefined() may be called.)
+bool isTrajectoryTask(const YAML::Node& document) {
+  if (!document.IsDefined() || !document.IsMap()) return false;
+  const YAML::Node task = document["task"];
+  if (!task.IsDefined() || !task.IsMap()) return false;
+  const YAML::Node type = task["type"];
+  return type.IsDefined() && type.IsScalar() && type.Scalar() == "trajectory";
+}
+
+/// A trajectory task's `task.file` as written (empty when it is missing or not a string).
+std::string taskFileName(const YAML::Node& document) {
+  const YAML::Node file = document["task"]["file"];
+  return file.IsDefined() && file.IsScalar() ? file.Scalar() : "";
+}
+
+/// `document` (a trajectory task) reading `file`.
+YAML::Node withTaskFile(const YAML::Node& document, const std::string& file) {
+  YAML::Node copy = YAML::Clone(document);
+  copy["task"]["file"] = file;
+  return copy;
+}
+
+}  // namespace
+
+Sweep loadSweep(const std::string& path, const std::string& base_override, bool check_runs,
+                const std::string& trajectory_override) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec))
@@ -393,8 +421,20 @@ Sweep loadSweep(const std::string& path, const std::string& base_override, bool 
   }
   sweep.base_sha256 = io::sha256Hex(sweep.base_text);
   sim::ClosedLoopScenario scenario;
+  if (isTrajectoryTask(sweep.base.node())) {
+    sweep.trajectory_name = taskFileName(sweep.base.node());
+    if (!sweep.trajectory_name.empty())
+      sweep.trajectory_file =
+          trajectory_override.empty()
+              ? sim::scenarioRelativePath(sweep.trajectory_name, sweep.base_path)
+              : trajectory_override;
+  }
   try {
-    scenario = sim::readClosedLoopScenario(io::readScenario(sweep.base));
+    scenario = sim::readClosedLoopScenario(
+        io::readScenario(sweep.trajectory_file.empty()
+                             ? sweep.base
+                             : YamlValue(withTaskFile(sweep.base.node(), sweep.trajectory_file),
+                                         sweep.base_path, "")));
   } catch (const InputError& e) {
     base.fail("the base scenario cannot be used: " + std::string(e.what()));
   }
@@ -509,7 +549,14 @@ RunSpec deriveRun(const Sweep& sweep, std::size_t index) {
   YAML::Emitter out;
   out << run.document;
   run.text = std::string(out.c_str()) + "\n";
-  run.sha256 = io::sha256Hex(run.text);
+  const bool trajectory = isTrajectoryTask(run.document);
+  if (trajectory &&
+      (sweep.trajectory_file.empty() || taskFileName(run.document) != sweep.trajectory_name))
+    throw InputError(sweep.path, "run " + std::to_string(index) + ": task.file",
+                     "a sweep's trajectory runs read the base scenario's own CSV (task.file '" +
+                         sweep.trajectory_name + "'); it cannot be set or swept");
+  run.sha256 = sim::scenarioInputsSha256(run.text, trajectory ? sweep.trajectory_file : "");
+  if (trajectory) run.document["task"]["file"] = sweep.trajectory_file;  // (run's own clone)
   return run;
 }
 

@@ -552,9 +552,9 @@ std::vector<GoldenCase> generateGoldenCases(const std::string& directory) {
 
 std::string scenarioInputsSha256(const std::string& scenario_path) {
   const sim::ClosedLoopScenario scenario = sim::loadClosedLoopScenario(scenario_path);
-  if (scenario.task_type != sim::TaskType::Trajectory) return io::sha256OfFile(scenario_path);
-  return io::sha256Hex(io::readInputFile(scenario_path) +
-                       io::readInputFile(scenario.trajectory_file));
+  return sim::scenarioInputsSha256(
+      io::readInputFile(scenario_path),
+      scenario.task_type == sim::TaskType::Trajectory ? scenario.trajectory_file : "");
 }
 
 GoldenCase makeScenarioCase(const std::string& scenario_path, const std::string& directory,

@@ -18,6 +18,17 @@ namespace coop::control {
 /// Force-axis selection S of Eq. 4 over the axes [x, y, z, rx, ry, rz] of {C}.
 using AxisSelection = std::array<bool, 6>;
 
+/// How a leg of a task ended (TaskSupervisor::legEnd).
+enum class LegEnd {
+  Running,   ///< the current leg, still running
+  Duration,  ///< its time ran out (a waypoint segment's duration, the raster's plunge, a
+             ///< trajectory's rows)
+  Condition  ///< its end condition held (a waypoint segment's `until`, a raster leg's limit)
+};
+
+/// "running" / "duration" / "condition" (summary.json's `ended_by`).
+const char* legEndName(LegEnd end);
+
 /// A task supervisor: the per-axis references of the tool in {C} (pose, velocity and
 /// acceleration feed-forward, wrench) and the force-axis selection, advanced once per control
 /// period with the tool's motion in {C}. A switch event (a new leg or segment: the force
@@ -38,6 +49,9 @@ class TaskSupervisor {
   virtual std::string legName() const = 0;
   /// An integer for the trajectory's phase column (raster phase, or segment index).
   virtual int phaseCode() const = 0;
+  /// How leg k (0 <= k <= legIndex()) ended, as of the last update(). This default: the legs
+  /// before the current one by their duration, the current one running.
+  virtual LegEnd legEnd(int k) const { return k < legIndex() ? LegEnd::Duration : LegEnd::Running; }
 };
 
 /// The peeling raster's parameters (the scenario's `task` section, type raster), in {C}.
@@ -90,6 +104,10 @@ class RasterTaskSupervisor final : public TaskSupervisor {
   int legIndex() const override { return leg_index_; }
   std::string legName() const override { return phaseName(phase_); }
   int phaseCode() const override { return static_cast<int>(phase_); }
+  /// The plunge ends by its duration, every leg after it at its position limit.
+  LegEnd legEnd(int k) const override {
+    return k >= leg_index_ ? LegEnd::Running : k == 0 ? LegEnd::Duration : LegEnd::Condition;
+  }
 
  private:
   void enter(RasterPhase phase, const Vec3& p_Ct);
@@ -177,6 +195,9 @@ class WaypointTaskSupervisor final : public TaskSupervisor {
   bool endedByCondition(int k) const {
     return ended_by_condition_[static_cast<std::size_t>(k)] != 0;
   }
+  /// By its condition, by its duration (the last segment too, once its time is over, while
+  /// its end is held), or running.
+  LegEnd legEnd(int k) const override;
 
  private:
   /// Starts `segment` at t from `start` (unset targets resolved from it).
@@ -190,6 +211,7 @@ class WaypointTaskSupervisor final : public TaskSupervisor {
   AxisSelection force_axes_;
   int segment_ = 0;
   bool held_ = false;  ///< the last segment ended by its condition: its pose is held
+  double time_ = 0.0;  ///< of the last update
   std::vector<char> ended_by_condition_;
 };
 

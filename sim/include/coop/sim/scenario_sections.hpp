@@ -47,6 +47,16 @@ ClosedLoopScenario readClosedLoopScenario(const io::Scenario& scenario);
 /// reason) for a bad header or row (the key empty when the file as a whole is at fault).
 control::TrajectoryTaskParameters readTrajectoryCsv(const std::string& path);
 
+/// A file a scenario names (`task.file`): `name` itself when absolute, otherwise relative to
+/// the folder of `scenario_file` (the scenario file's path, or a sweep's base scenario).
+std::string scenarioRelativePath(const std::string& name, const std::string& scenario_file);
+
+/// The SHA-256 of what a scenario's run reads: the scenario's YAML text, followed for a
+/// `trajectory` task by its CSV file's bytes (`trajectory_file`; empty for any other task),
+/// so that an edited CSV is a changed scenario. Throws coop::io::InputError when the CSV cannot
+/// be read.
+std::string scenarioInputsSha256(const std::string& yaml_text, const std::string& trajectory_file);
+
 /// Convenience: loadScenario + readClosedLoopScenario.
 ClosedLoopScenario loadClosedLoopScenario(const std::string& path);
 

@@ -166,6 +166,8 @@ struct LegMetrics {
   double max_position_error = 0.0;      ///< max |p - p^d| over translational position axes [m]
   double position_settling_time = 0.0;  ///< [s] after the leg's start until the position error
                                         ///< stays within acceptance.path_tolerance
+  /// How the leg ended (TaskSupervisor::legEnd; Running: the run stopped first).
+  control::LegEnd ended_by = control::LegEnd::Running;
 };
 
 /// What a run achieved, from every control step (design §7). The depth figures are the

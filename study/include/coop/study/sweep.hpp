@@ -91,7 +91,11 @@ struct Sweep {
   std::string base_path;    ///< the base scenario's file (resolved against the sweep's folder)
   std::string base_text;    ///< its bytes
   std::string base_sha256;  ///< of `base_text`
-  io::YamlValue base{YAML::Node(), "", ""};        ///< the parsed base scenario
+  io::YamlValue base{YAML::Node(), "", ""};  ///< the parsed base scenario
+  std::string trajectory_name;  ///< a trajectory base's `task.file` as written (else empty)
+  /// The CSV every run of a trajectory base reads: `trajectory_name` resolved against the base
+  /// scenario's folder, or a run directory's copy (else empty).
+  std::string trajectory_file;
   sim::PlantKind plant = sim::PlantKind::Reduced;  ///< `plant:` the runs' plant
   double duration = 0.0;                           ///< [s] per run; <= 0: the scenario's
   std::uint64_t seed = 1;                          ///< `seed:` of the random draws
@@ -108,19 +112,20 @@ struct Sweep {
 };
 
 /// Loads and validates a sweep file; `base_override` (non-empty) replaces the base scenario
-/// file the sweep names (a run directory keeps its own copy). Every derived scenario is checked
-/// when `check_runs` is set. Throws io::InputError naming the file and key.
+/// file the sweep names and `trajectory_override` (non-empty) a trajectory base's CSV (a run
+/// directory keeps its own copies). Every derived scenario is checked when `check_runs` is set.
+/// Throws io::InputError naming the file and key.
 Sweep loadSweep(const std::string& path, const std::string& base_override = "",
-                bool check_runs = true);
+                bool check_runs = true, const std::string& trajectory_override = "");
 
 /// One run of a sweep: its parameter values (one node per axis: a number, a list, or the given
 /// node) and the derived scenario.
 struct RunSpec {
   std::size_t index = 0;               ///< the run's index
   std::vector<YAML::Node> parameters;  ///< one per axis
-  YAML::Node document;                 ///< the derived scenario
-  std::string text;                    ///< its YAML text (what the hash is of)
-  std::string sha256;                  ///< of `text`
+  YAML::Node document;  ///< the derived scenario (a trajectory task's file: Sweep::trajectory_file)
+  std::string text;     ///< its YAML text, as derived (`task.file` as the base has it)
+  std::string sha256;   ///< sim::scenarioInputsSha256 of `text` (and a trajectory task's CSV)
 };
 
 /// The run `index` (< runCount()) of the sweep.
