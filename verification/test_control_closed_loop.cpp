@@ -119,6 +119,18 @@ TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control]
   INFO("max tool position difference " << dp << " m, max h_e difference " << df << " N");
   CHECK(dp < 1e-6);
   CHECK(df < 1e-4);
+  // The plants' grasp wrenches h_i on every output row, the first (t0, right after the
+  // controller's first step) included: both see the inputs held at that moment.
+  REQUIRE(a.result.arm_samples.size() == b.result.arm_samples.size());
+  double dh = 0.0;
+  for (std::size_t row = 0; row < a.result.samples.size(); ++row)
+    for (int i = 0; i < a.result.num_arms; ++i)
+      dh = std::max(
+          dh, (a.result.arm(row, i).wrench - b.result.arm(row, i).wrench).cwiseAbs().maxCoeff());
+  INFO("max h_i difference " << dh << " N");
+  CHECK(dh < 1e-4);
+  CHECK(std::abs(a.result.samples[0].internal_measured - b.result.samples[0].internal_measured) <
+        1e-6);
   // The raster started (a force leg is in the comparison), and the welds held.
   CHECK(a.steps.back().tool_position.x() < -0.05);
   CHECK(b.result.metrics.max_constraint_error < 1e-9);

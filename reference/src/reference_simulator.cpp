@@ -183,6 +183,9 @@ ObjectState ReferenceSimulator::getObjectState() const {
 
 ReferenceEvaluation ReferenceSimulator::evaluate() const {
   const SimTK::State& s = impl_->state();
+  // The input function may return something else than when the state was last realized (a
+  // zero-order hold written after advanceTo stopped): realize the forces again.
+  s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
   impl_->plant.system().realize(s, SimTK::Stage::Acceleration);
   ReferenceEvaluation out;
   impl_->plant.readEvaluation(s, out);
@@ -202,6 +205,7 @@ double ReferenceSimulator::getConstraintError() const {
 
 double ReferenceSimulator::getWeldPower() const {
   const SimTK::State& s = impl_->state();
+  s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // as in evaluate()
   impl_->plant.system().realize(s, SimTK::Stage::Acceleration);
   return impl_->plant.weldPower(s);
 }

@@ -84,13 +84,14 @@ class ReferenceSimulator {
   double getTime() const;
   /// Object pose (quaternion as integrated by Simbody, normalized) and COM twist.
   ObjectState getObjectState() const;
-  /// Forward dynamics at the current state (inputs from the input function).
+  /// Forward dynamics at the current state, with the inputs the input function returns now
+  /// (called again: it may have changed since the integrator last realized the state).
   ReferenceEvaluation evaluate() const;
   /// max(position, velocity) weld constraint error at the current state.
   double getConstraintError() const;
   /// The weld constraint errors at the current state, position and velocity apart.
   ReferenceConstraintErrors getConstraintErrors() const;
-  /// Total power of the weld constraint forces at the current state.
+  /// Total power of the weld constraint forces at the current state (inputs as evaluate()).
   double getWeldPower() const;
   /// Kinetic energy of all bodies + gravity potential of the object (-m_o g . p_o) + the arm
   /// springs' potentials 1/2 dp^T k_i dp + 4 kappa_i (1 - |eta_e|) about the current desired
