@@ -423,6 +423,20 @@ TEST_CASE("hostile: no hang and no silent non-finite result", "[io][cli][hostile
     CHECK(countLines(run.err) == 2);  // the warning and the reason
     CHECK(nlohmann::json::parse(slurp(fs::path(out) / "summary.json"))["complete"] == false);
   }
+  SECTION("an object inertia of 1e-300 on the reference plant: stopped within seconds, exit 1") {
+    // (Simbody's steps shrink towards 1e-308 s: without the step budget of ReferenceSimulator
+    // this ran for more than a minute per simulated millisecond.)
+    const std::string s = variant("tiny_inertia.yaml", "inertia: 8.0 ", "inertia: 1.0e-300 ");
+    const std::string out = scratch.path() + "/out_reference";
+    const auto start = std::chrono::steady_clock::now();
+    const CommandResult run = runCoop(
+        {"simulate", s, "--plant", "reference", "--out", out, "--duration", "0.01", "--quiet"});
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
+    CHECK(run.exit_code == 1);
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains("too stiff or ill-conditioned"));
+    CHECK(nlohmann::json::parse(slurp(fs::path(out) / "summary.json"))["complete"] == false);
+  }
   SECTION("coop eval refuses a non-finite result") {
     std::string state = slurp(paperMovingStatePath());
     const std::string from = "velocity: [0.1, -0.05, 0.02]";

@@ -12,6 +12,11 @@ using reference_detail::ClosedChainSystem;
 
 namespace {
 
+/// Stops an advanceTo that would hang (an ill-conditioned or too stiff system, e.g. an object
+/// inertia of 1e-300): more integrator step attempts than this in one call. The paper case
+/// takes 1-2 per 1 ms control period.
+constexpr int kMaxStepAttemptsPerCall = 2000;
+
 void checkOptions(const ReferenceIntegratorOptions& o) {
   if (!(std::isfinite(o.accuracy) && o.accuracy > 0.0 && o.accuracy < 1.0))
     throw ReferenceSetupError("simulation.reference.accuracy", "must be in (0, 1)");
@@ -75,7 +80,7 @@ struct ReferenceSimulator::Impl {
     integrator.setUseInfinityNorm(o.use_infinity_norm);
     // Exact states at every advanceTo target: each call ends on a step boundary.
     integrator.setAllowInterpolation(false);
-    integrator.setReturnEveryInternalStep(false);
+    integrator.setReturnEveryInternalStep(true);  // advanceTo counts the steps
     if (o.maximum_step > 0.0) integrator.setMaximumStepSize(o.maximum_step);
   }
 
@@ -151,11 +156,20 @@ void ReferenceSimulator::advanceTo(double t) {
   // Each call boundary is a possible input discontinuity (zero-order hold): drop the forces
   // cached at the current state so the first step starts from derivatives of the new inputs.
   integ.updAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+  const int attempts_at_start = integ.getNumStepsAttempted();
   try {
     while (integ.getTime() < t) {
       const SimTK::Integrator::SuccessfulStepStatus status = integ.stepTo(t);
       if (status == SimTK::Integrator::EndOfSimulation)
         throw std::runtime_error("integrator reported the end of the simulation");
+      if (integ.getNumStepsAttempted() - attempts_at_start > kMaxStepAttemptsPerCall) {
+        std::ostringstream msg;
+        msg.precision(17);
+        msg << "more than " << kMaxStepAttemptsPerCall << " step attempts between t = " << t_now
+            << " and " << t << " (last step " << integ.getPreviousStepSizeTaken()
+            << " s): the system is too stiff or ill-conditioned for the reference plant";
+        throw std::runtime_error(msg.str());
+      }
     }
   } catch (const std::exception& e) {
     std::ostringstream msg;
