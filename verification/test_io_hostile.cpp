@@ -267,6 +267,8 @@ TEST_CASE("hostile: command-line numbers are read like file keys", "[io][cli][ho
   refused({"simulate", s, "--out", out, "--duration", "1e9"}, "--duration", "within");
   refused({"simulate", s, "--out", out, "--duration", "60000"}, "--duration", "control steps");
   refused({"simulate", s, "--out", out, "--duration", "40000"}, "--duration", "GB of output rows");
+  // 1e6 rows of 3 arms: about 3.9 GB with the per-arm samples and columns (1 GB without them).
+  refused({"simulate", s, "--out", out, "--duration", "10000"}, "--duration", "GB of output rows");
   refused({"simulate", s, "--out", out, "--seed", "18446744073709551616"}, "--seed", "whole");
   refused({"simulate", s, "--out", out, "--seed", "-1"}, "--seed", "within");
   refused({"simulate", s, "--out", out, "--seed", "1.5"}, "--seed", "whole");

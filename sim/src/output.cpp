@@ -136,6 +136,10 @@ std::vector<std::pair<std::string, std::string>> appendedColumns(int num_arms) {
 
 }  // namespace
 
+std::size_t trajectoryCsvColumnCount(int num_arms) {
+  return columns().size() + appendedColumns(num_arms).size();
+}
+
 void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scenario,
                         const RunResult& r, const RunDescription& d) {
   std::string text;

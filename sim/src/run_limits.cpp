@@ -5,18 +5,25 @@
 
 #include "coop/io/input_error.hpp"
 #include "coop/io/text.hpp"
+#include "coop/sim/output.hpp"
 
 namespace coop::sim {
 
 namespace {
 
-constexpr double kCsvBytesPerRow = 420.0;  // the written row, about 36 numbers of 12 digits
+/// The most a trajectory.csv number takes: "%.12g" with a sign and a 3-digit exponent, and
+/// its comma ("-1.23456789012e-305,").
+constexpr double kCsvBytesPerNumber = 20.0;
 
 }  // namespace
 
 double estimatedRunMemoryBytes(const ClosedLoopScenario& s, double duration) {
   const double rows = duration * s.simulation.output_rate + 2.0;
-  return rows * (static_cast<double>(sizeof(TrajectorySample)) + kCsvBytesPerRow);
+  const int arms = s.model.numArms();
+  const double recorded =
+      static_cast<double>(sizeof(TrajectorySample)) + arms * static_cast<double>(sizeof(ArmSample));
+  const double written = kCsvBytesPerNumber * static_cast<double>(trajectoryCsvColumnCount(arms));
+  return rows * (recorded + written);
 }
 
 void checkRunSize(const ClosedLoopScenario& s, const RunOptions& run,

@@ -5,6 +5,7 @@
 // real_time_factor entries.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -23,6 +24,9 @@ struct RunDescription {
 /// row of column names, one row per output sample.
 void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scenario,
                         const RunResult& result, const RunDescription& description);
+
+/// The number of columns of trajectory.csv for a scenario with `num_arms` arms.
+std::size_t trajectoryCsvColumnCount(int num_arms);
 
 /// One figure `coop simulate` draws.
 struct FigureSpec {

@@ -19,7 +19,8 @@ constexpr double kMaxNoiseSamples = 1e8;      ///< duration / noise.sample_time
 constexpr double kMaxRunMemoryBytes = 2.0e9;  ///< the estimate below
 constexpr int kMaxArms = 32;                  ///< arms of a closed-loop scenario
 
-/// The memory a run keeps until its end: one TrajectorySample and one CSV row per output row.
+/// The memory a run keeps until its end, an upper bound: per output row one TrajectorySample,
+/// an ArmSample per arm and the row of trajectory.csv's text (every number at its longest).
 double estimatedRunMemoryBytes(const ClosedLoopScenario& scenario, double duration);
 
 /// Refuses a run above the limits with io::InputError: (scenario_file, key, reason) for a
