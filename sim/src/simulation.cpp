@@ -161,7 +161,6 @@ class MetricsObserver final : public ClosedLoopObserver {
     const control::ToolReference& ref = v.task->reference();
     if (v.event) startLeg(v, ref.wrench);
     add(v, ref);
-    if (!m_.legs.empty()) m_.legs.back().ended_by = v.task->legEnd(m_.legs.back().index);
   }
 
   void addInternal(double commanded, double measured) {
@@ -169,7 +168,9 @@ class MetricsObserver final : public ClosedLoopObserver {
     m_.max_internal_measured = std::max(m_.max_internal_measured, measured);
   }
 
-  RunMetrics finish() {
+  /// `task`: the run's supervisor, as of its last step (how the last leg ended).
+  RunMetrics finish(const control::TaskSupervisor& task) {
+    if (!m_.legs.empty()) m_.legs.back().ended_by = task.legEnd(m_.legs.back().index);
     finishLeg();
     if (!plunge_done_ || !raster_) m_.y_settling_time = -1.0;
     m_.rms_y_error = count_y_ ? std::sqrt(sum_y2_ / count_y_) : 0.0;
@@ -529,7 +530,7 @@ RunResult runClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOpti
   result.complete = loop.complete();
   result.failure = loop.failure();
   result.end_time = loop.time();
-  result.metrics = metrics.finish();
+  result.metrics = metrics.finish(loop.task());
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;
