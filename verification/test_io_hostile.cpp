@@ -426,8 +426,8 @@ TEST_CASE("hostile: no hang and no silent non-finite result", "[io][cli][hostile
     CHECK(nlohmann::json::parse(slurp(fs::path(out) / "summary.json"))["complete"] == false);
   }
   SECTION("an object inertia of 1e-300 on the reference plant: stopped within seconds, exit 1") {
-    // (Simbody's steps shrink towards 1e-308 s: without the step budget of ReferenceSimulator
-    // this ran for more than a minute per simulated millisecond.)
+    // (Simbody's steps shrink towards 1e-307 s: without the step budget of ReferenceSimulator
+    // these 0.01 s did not finish within 60 s.)
     const std::string s = variant("tiny_inertia.yaml", "inertia: 8.0 ", "inertia: 1.0e-300 ");
     const std::string out = scratch.path() + "/out_reference";
     const auto start = std::chrono::steady_clock::now();
