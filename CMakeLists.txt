@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(coop VERSION 0.2.0 LANGUAGES CXX)
+project(coop VERSION 0.3.0 LANGUAGES CXX)
 
 # Release by default: the suite's tolerances and the benchmarks assume an optimized build.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

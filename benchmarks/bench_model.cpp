@@ -29,8 +29,8 @@ using namespace coop;
 
 using bench::kStates;
 
-template <const Vec6& (*evaluate)(const CooperativeModel&, CooperativeData&, const ObjectState&,
-                                  const CooperativeInput&)>
+template <const SpatialAcceleration& (*evaluate)(const CooperativeModel&, CooperativeData&,
+                                                 const ObjectState&, const CooperativeInput&)>
 void evaluationBenchmark(benchmark::State& st, bool anisotropic) {
   const int n = static_cast<int>(st.range(0));
   const bench::EvaluationCases cases = bench::makeEvaluationCases(n, anisotropic);

@@ -26,7 +26,7 @@ foreach(component IN LISTS coop_components)
     # static library; its headers are not installed (none of the public headers include them).
     set(extra_targets coop_test_support)
   endif()
-  # Shared libraries carry the interface version: SONAME libcoop_<layer>.so.0.2 (a 0.x minor
+  # Shared libraries carry the interface version: SONAME libcoop_<layer>.so.0.3 (a 0.x minor
   # version may change the interface, as coopConfigVersion.cmake says).
   set_target_properties(coop_${component} PROPERTIES VERSION ${PROJECT_VERSION}
                         SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -58,7 +58,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/config/coopConfig.cmak
                               INSTALL_DESTINATION ${PROJECT_BINARY_DIR}
                               INSTALL_PREFIX ${PROJECT_BINARY_DIR}
                               PATH_VARS COOP_INSTALL_DATADIR)
-# 0.x: a minor version may break the interface, so 0.2 accepts 0.2.y only.
+# 0.x: a minor version may break the interface, so 0.3 accepts 0.3.y only.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/coopConfigVersion.cmake
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/install-config/coopConfig.cmake

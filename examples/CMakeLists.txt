@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(coop_examples LANGUAGES CXX)
 
-find_package(coop 0.2 CONFIG REQUIRED COMPONENTS model io control)
+find_package(coop 0.3 CONFIG REQUIRED COMPONENTS model io control)
 
 add_executable(feedforward feedforward/feedforward.cpp)
 target_link_libraries(feedforward PRIVATE coop::model coop::io)

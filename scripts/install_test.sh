@@ -56,25 +56,25 @@ if [ "$shared" = --shared ]; then
   echo "install_test: shared libraries, RUNPATH \$ORIGIN/../lib, coop loads them from the prefix"
 fi
 
-# A component brings its own dependencies only; a version outside 0.2 is refused.
+# A component brings its own dependencies only; a version outside 0.3 is refused.
 mkdir -p "$work/components"
 cat >"$work/components/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.16)
 project(components LANGUAGES CXX)
-find_package(coop 0.2 CONFIG REQUIRED COMPONENTS model)
+find_package(coop 0.3 CONFIG REQUIRED COMPONENTS model)
 if(NOT TARGET coop::model OR TARGET coop::io OR TARGET coop::control OR TARGET coop::sim
    OR DEFINED yaml-cpp_DIR OR DEFINED Simbody_DIR OR DEFINED Boost_DIR)
   message(FATAL_ERROR "COMPONENTS model loaded more than coop::model and Eigen3")
 endif()
-find_package(coop 0.2 CONFIG REQUIRED COMPONENTS io)
+find_package(coop 0.3 CONFIG REQUIRED COMPONENTS io)
 if(NOT TARGET coop::io OR TARGET coop::reference OR DEFINED Simbody_DIR)
   message(FATAL_ERROR "COMPONENTS io loaded more than model, io and yaml-cpp")
 endif()
-find_package(coop 0.3 CONFIG QUIET)
+find_package(coop 0.4 CONFIG QUIET)
 if(coop_FOUND)
-  message(FATAL_ERROR "coop 0.3 was accepted")
+  message(FATAL_ERROR "coop 0.4 was accepted")
 endif()
-find_package(coop 0.2 CONFIG REQUIRED COMPONENTS verification)
+find_package(coop 0.3 CONFIG REQUIRED COMPONENTS verification)
 CMAKE
 cmake -S "$work/components" -B "$work/components/build" -DCMAKE_PREFIX_PATH="$prefix" \
   >"$work/components.log" 2>&1 || { cat "$work/components.log" >&2; fail "component check failed"; }

@@ -96,10 +96,10 @@ TEST_CASE("Controller step: the commanded inputs reproduce its target accelerati
     const Vec3 p_ot = state.pose.q * model.object.tool.p;
     const Vec6 tool_acc = shiftAcceleration(p_ot, state.twist, out.object_acceleration_target);
     CHECK((tool_acc - out.tool_acceleration_target).norm() <= 1e-10 * (1.0 + tool_acc.norm()));
-    CHECK(
-        (rotateSpatial(controller.parameters().constraint_frame.q, out.tool_acceleration_target_C) -
-         out.tool_acceleration_target)
-            .norm() <= 1e-10 * (1.0 + tool_acc.norm()));
+    CHECK((rotateSpatial(RigidTransform(controller.parameters().constraint_frame).rotation(),
+                         out.tool_acceleration_target_C) -
+           out.tool_acceleration_target)
+              .norm() <= 1e-10 * (1.0 + tool_acc.norm()));
   }
 }
 

@@ -114,8 +114,8 @@ TEST_CASE("Spring-damper contact law", "[control][environment]") {
   p.stiffness = 1000.0;
   p.damping = 30.0;
   auto wrenchC = [&](const control::SpringDamperParameters& q, const Vec3& p_C, const Vec3& v_C) {
-    Vec6 h;
-    control::SpringDamperContact(surface, q).toolWrench(surface.p + R * p_C, R * v_C, h);
+    const SpatialForce h =
+        control::SpringDamperContact(surface, q).toolWrench(surface.p + R * p_C, R * v_C);
     CHECK(h.tail<3>().norm() == 0.0);
     return Vec3(R.transpose() * h.head<3>());
   };

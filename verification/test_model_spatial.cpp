@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <type_traits>
 
 #include "coop/model/grasp.hpp"
 #include "coop/model/spatial.hpp"
@@ -349,18 +350,19 @@ TEST_CASE("Eq. 48-49 (Case I, {B} fixed in {A}): rotateSpatial against finite di
     Pose x_ab;
     x_ab.p = randomVec3(rng, 3.0);
     x_ab.q = randomQuat(rng);
+    const Mat3 R_ab = RigidTransform(x_ab).rotation();
     const SmoothMotion bc = randomSmoothMotion(rng);
     const Derivatives fd =
         differentiate([&](double t) { return composePose(x_ab, bc.at(t)); }, kStep);
-    CHECK(fdClose(rotateSpatial(x_ab.q, bc.twist()), fd.twist));                // Eq. 48
-    CHECK(fdClose(rotateSpatial(x_ab.q, bc.acceleration()), fd.acceleration));  // Eq. 49
+    CHECK(fdClose(rotateSpatial(R_ab, bc.twist()), fd.twist));                // Eq. 48
+    CHECK(fdClose(rotateSpatial(R_ab, bc.acceleration()), fd.acceleration));  // Eq. 49
     // Case I of the general formulas, and the inverse rotation.
     const Vec6 V = composeTwist(x_ab, Vec6::Zero(), bc.at(0), bc.twist());
-    CHECK((V - rotateSpatial(x_ab.q, bc.twist())).norm() <= 16 * kEps * (1.0 + V.norm()));
+    CHECK((V - rotateSpatial(R_ab, bc.twist())).norm() <= 16 * kEps * (1.0 + V.norm()));
     const Vec6 A = composeAcceleration(x_ab, Vec6::Zero(), Vec6::Zero(), bc.at(0), bc.twist(),
                                        bc.acceleration());
-    CHECK((A - rotateSpatial(x_ab.q, bc.acceleration())).norm() <= 16 * kEps * (1.0 + A.norm()));
-    CHECK((unrotateSpatial(x_ab.q, rotateSpatial(x_ab.q, bc.twist())) - bc.twist()).norm() <=
+    CHECK((A - rotateSpatial(R_ab, bc.acceleration())).norm() <= 16 * kEps * (1.0 + A.norm()));
+    CHECK((unrotateSpatial(R_ab, rotateSpatial(R_ab, bc.twist())) - bc.twist()).norm() <=
           16 * kEps * (1.0 + bc.twist().norm()));
   }
 }
@@ -427,5 +429,90 @@ TEST_CASE("shiftWrench conserves power: h_c . V_c = h_o . V_o", "[model][spatial
     CHECK(h_o.head<3>() == h_c.head<3>());
     CHECK(std::abs(h_c.dot(V_c) - h_o.dot(V_o)) <=
           64 * kEps * (1.0 + h_c.norm() * V_o.norm() * (1.0 + r_oc.norm())));
+  }
+}
+
+// The typed spatial quantities: a twist, an acceleration and a wrench are Vec6s with named
+// halves, and one kind does not convert to another.
+static_assert(std::is_convertible_v<Vec6, SpatialVelocity> &&
+                  std::is_convertible_v<Vec6, SpatialAcceleration> &&
+                  std::is_convertible_v<Vec6, SpatialForce>,
+              "a Vec6 expression converts to every kind");
+static_assert(!std::is_constructible_v<SpatialVelocity, SpatialForce> &&
+                  !std::is_constructible_v<SpatialForce, SpatialVelocity> &&
+                  !std::is_constructible_v<SpatialAcceleration, SpatialVelocity>,
+              "one kind does not convert to another");
+static_assert(!std::is_assignable_v<SpatialVelocity&, SpatialForce> &&
+                  !std::is_assignable_v<SpatialForce&, SpatialAcceleration>,
+              "nor is assigned from another");
+static_assert(sizeof(SpatialForce) == sizeof(Vec6), "no storage beside the six numbers");
+
+TEST_CASE("SpatialVector: zero by default, [linear; angular] halves, Vec6 arithmetic",
+          "[model][spatial]") {
+  const SpatialForce zero;
+  CHECK(zero == Vec6::Zero());
+  const SpatialVelocity V(Vec3(1, 2, 3), Vec3(4, 5, 6));
+  CHECK(V == (Vec6() << 1, 2, 3, 4, 5, 6).finished());
+  CHECK(V.linear() == Vec3(1, 2, 3));
+  CHECK(V.angular() == Vec3(4, 5, 6));
+  SpatialVelocity W = V;
+  W.angular() *= 2.0;
+  W.linear().x() = -1.0;
+  CHECK(W == (Vec6() << -1, 2, 3, 8, 10, 12).finished());
+  const SpatialVelocity sum = V + 2.0 * W;  // an Eigen expression converts back
+  CHECK(sum == (Vec6() << -1, 6, 9, 20, 25, 30).finished());
+}
+
+TEST_CASE("RigidTransform holds R(q) and maps points both ways", "[model][spatial]") {
+  Rng rng(kSeed + 20);
+  for (int k = 0; k < kTrials; ++k) {
+    Pose x_ab;
+    x_ab.p = randomVec3(rng, 3.0);
+    x_ab.q = randomQuat(rng);
+    const RigidTransform X_ab(x_ab);
+    CHECK(X_ab.rotation() == x_ab.q.toRotationMatrix());
+    const Vec3 p_b = randomVec3(rng, 2.0);
+    Pose at_p;
+    at_p.p = p_b;
+    const Vec3 p_a = X_ab * p_b;
+    CHECK((p_a - composePose(x_ab, at_p).p).norm() <= 16 * kEps * (1.0 + p_a.norm()));  // Eq. 45
+    CHECK((X_ab.inverseTimes(p_a) - p_b).norm() <= 64 * kEps * (1.0 + p_a.norm()));
+  }
+}
+
+TEST_CASE("ScalarOrMatrix3: s I is scalar, anything else a matrix; the products agree",
+          "[model][spatial]") {
+  Rng rng(kSeed + 21);
+  const Vec3 v = randomVec3(rng, 2.0);
+  const ScalarOrMatrix3 scalar(2.5 * Mat3::Identity());
+  REQUIRE(scalar.isScalar());
+  CHECK(scalar.scalar() == 2.5);
+  CHECK(scalar.matrix() == 2.5 * Mat3::Identity());
+  CHECK((scalar * v - 2.5 * v).norm() == 0.0);
+  CHECK(ScalarOrMatrix3(Mat3::Zero()).isScalar());
+  Mat3 diagonal = Vec3(1.0, 2.0, 3.0).asDiagonal();
+  Mat3 off_diagonal = 2.0 * Mat3::Identity();
+  off_diagonal(1, 2) = off_diagonal(2, 1) = 1e-300;
+  for (const Mat3& m : {diagonal, off_diagonal}) {
+    const ScalarOrMatrix3 matrix(m);
+    CHECK_FALSE(matrix.isScalar());
+    CHECK((matrix * v - m * v).norm() == 0.0);
+  }
+}
+
+TEST_CASE("applyRotatedOperator is T M T^T v with T = diag(R, R)", "[model][spatial]") {
+  Rng rng(kSeed + 22);
+  for (int k = 0; k < kTrials; ++k) {
+    const Mat3 R = randomQuat(rng).toRotationMatrix();
+    Mat6 M;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) M(i, j) = randomVec3(rng, 1.0).x();
+    Vec6 v;
+    v << randomVec3(rng, 1.0), randomVec3(rng, 1.0);
+    Mat6 T = Mat6::Zero();
+    T.block<3, 3>(0, 0) = R;
+    T.block<3, 3>(3, 3) = R;
+    const Vec6 expected = T * M * T.transpose() * v;
+    CHECK((applyRotatedOperator(R, M, v) - expected).norm() <= 64 * kEps * (1.0 + expected.norm()));
   }
 }

@@ -1,8 +1,9 @@
 // The fast reduced model (coop/model/cooperative.hpp) against its textbook transcription
 // (coop/model/textbook.hpp): forwardAcceleration, forwardAccelerationMatrixFree and
 // forwardDynamics, and every term they form (H, C, D, K, the input wrenches, F_i, the grasp
-// wrenches), equal to 1e-12 relative for N = 1..8 arms, isotropic and anisotropic parameters.
-// The textbook itself is held to the Newton-Euler solve of the plant (independent of both).
+// wrenches), equal to 1e-12 relative for N = 1..8 arms, isotropic, anisotropic and mixed
+// parameters. The textbook itself is held to the Newton-Euler solve of the plant (independent of
+// both).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <iostream>
@@ -49,15 +50,29 @@ struct Comparison {
 
 TEST_CASE("Fast model equals the textbook Eq. 13-21 and 38", "[model][textbook]") {
   const int n = GENERATE(range(1, 9));
-  const bool anisotropic = GENERATE(false, true);
-  Rng rng(kSeed + 2 * n + (anisotropic ? 1 : 0));
+  // 0: every parameter a multiple of I; 1: none; 2: mixed, the even arms' parameters multiples
+  // of I (the fast model then takes both its scalar and its matrix paths in one evaluation).
+  const int parameters = GENERATE(0, 1, 2);
+  const bool anisotropic = parameters != 0;
+  const char* kind = parameters == 0 ? "isotropic" : parameters == 1 ? "anisotropic" : "mixed";
+  Rng rng(kSeed + 3 * n + parameters);
   Comparison compare;
   double worst_ne = 0.0;
   for (int k = 0; k < kStatesPerCase; ++k) {
-    const CooperativeModel model = randomModel(rng, n, anisotropic);
+    CooperativeModel model = randomModel(rng, n, anisotropic);
+    if (parameters == 2) {
+      for (int i = 0; i < n; i += 2) {
+        ArmParameters& arm = model.arms[i];
+        for (Mat3* m :
+             {&arm.inertia, &arm.damping, &arm.stiffness, &arm.rot_damping, &arm.rot_stiffness})
+          *m = m->trace() / 3.0 * Mat3::Identity();
+      }
+      if (n > 1) REQUIRE_FALSE(ScalarOrMatrix3(model.arms[1].damping).isScalar());
+      REQUIRE(ScalarOrMatrix3(model.arms[0].damping).isScalar());
+    }
     const ObjectState state = randomState(rng);
     const CooperativeInput input = randomInput(rng, state, n);
-    INFO("N = " << n << ", anisotropic = " << anisotropic << ", sample " << k);
+    INFO("N = " << n << ", " << kind << ", sample " << k);
     const textbook::Equation13Terms t = textbook::equation13Terms(model, state, input);
     const textbook::Dynamics dyn = textbook::forwardDynamics(model, state, input);
 
@@ -106,7 +121,7 @@ TEST_CASE("Fast model equals the textbook Eq. 13-21 and 38", "[model][textbook]"
   for (const auto& w : compare.worst) {
     if (w.second >= worst) worst = w.second, worst_what = w.first;
   }
-  std::cout << "[textbook] N = " << n << (anisotropic ? ", anisotropic" : ", isotropic")
-            << ": max relative error fast vs textbook " << worst << " (" << worst_what
-            << "), textbook vs Newton-Euler " << worst_ne << " (" << kStatesPerCase << " states)\n";
+  std::cout << "[textbook] N = " << n << ", " << kind << ": max relative error fast vs textbook "
+            << worst << " (" << worst_what << "), textbook vs Newton-Euler " << worst_ne << " ("
+            << kStatesPerCase << " states)\n";
 }

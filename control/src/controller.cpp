@@ -47,7 +47,7 @@ CentralizedController::CentralizedController(const CooperativeModel& model,
                                              const ControllerParameters& parameters)
     : model_(model),
       parameters_(parameters),
-      R_WC_(parameters.constraint_frame.q.toRotationMatrix()),
+      X_WC_(parameters.constraint_frame),
       period_(1.0 / parameters.rate),
       p_oi_(model.arms.size(), Vec3::Zero()),
       grasp_pseudo_inverse_(graspPointsInObject(model)),
@@ -97,7 +97,6 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
                                                     const Vec6& h_e_measured,
                                                     const ToolReference& reference_C) {
   ControllerOutput& out = output_;
-  const Pose& x_WC = parameters_.constraint_frame;
 
   // 7 (state part). The target object state: the measured one on the first step, otherwise
   // the previous segment extrapolated to t_k.
@@ -119,8 +118,8 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
   const Mat3 R_WO = measured.pose.q.toRotationMatrix();
   const Vec3 p_ot = R_WO * model_.object.tool.p;
   const Motion tool_W = rigidGraspMotion(object_measured, model_.object.tool, p_ot);
-  motionInFrame(x_WC, R_WC_, tool_W, out.tool_C);
-  out.tool_wrench_C = unrotateSpatial(R_WC_, h_e_measured);
+  out.tool_C = motionInFrame(X_WC_, tool_W);
+  out.tool_wrench_C = unrotateSpatial(X_WC_.rotation(), h_e_measured);
   out.tool_error_C = toolPoseError(out.tool_C.pose, reference_C.pose);
 
   // 3. Eq. 4
@@ -128,7 +127,7 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
       hybridImpedanceAcceleration(parameters_.hic, out.tool_C, out.tool_wrench_C, reference_C);
 
   // 4. Eq. 26: {C} -> {W} (Eq. 49), tool -> COM (Eq. 51 with p = p_o - p_t = -p_ot).
-  out.tool_acceleration_target = rotateSpatial(R_WC_, out.tool_acceleration_target_C);
+  out.tool_acceleration_target = rotateSpatial(X_WC_.rotation(), out.tool_acceleration_target_C);
   out.object_acceleration_target =
       shiftAcceleration(-p_ot, tool_W.twist, out.tool_acceleration_target);
 

@@ -23,7 +23,7 @@ double depthOfCut(const PeelingEnvironmentParameters& p, const Vec3& p_Wt) {
 }
 
 PeelingEnvironment::PeelingEnvironment(const PeelingEnvironmentParameters& parameters)
-    : parameters_(parameters), R_WC_(parameters.surface.q.toRotationMatrix()) {}
+    : parameters_(parameters), X_WC_(parameters.surface) {}
 
 void validate(const SpringDamperParameters& p) {
   auto nonNegative = [](double v, const char* what) {
@@ -40,15 +40,15 @@ void validate(const SpringDamperParameters& p) {
 
 SpringDamperContact::SpringDamperContact(const Pose& surface,
                                          const SpringDamperParameters& parameters)
-    : surface_(surface), parameters_(parameters), R_WC_(surface.q.toRotationMatrix()) {}
+    : X_WC_(surface), parameters_(parameters) {}
 
 // The spring-damper contact law (see the class comment), in {C} then rotated to {W}.
-void SpringDamperContact::toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const {
+SpatialForce SpringDamperContact::toolWrench(const Vec3& p_Wt, const Vec3& v_Wt) const {
   const SpringDamperParameters& p = parameters_;
-  const Vec3 p_C = R_WC_.transpose() * (p_Wt - surface_.p);
-  h_e.setZero();
-  if (p_C.y() <= 0.0) return;
-  const Vec3 v_C = R_WC_.transpose() * v_Wt;
+  const Vec3 p_C = X_WC_.inverseTimes(p_Wt);
+  SpatialForce h_e;
+  if (p_C.y() <= 0.0) return h_e;
+  const Vec3 v_C = X_WC_.rotation().transpose() * v_Wt;
   const double lambda = std::max(0.0, p.stiffness * p_C.y() + p.damping * v_C.y());
   const Vec3 v_t(v_C.x(), 0.0, v_C.z());
   Vec3 friction_on_tool_C = Vec3::Zero();
@@ -60,26 +60,21 @@ void SpringDamperContact::toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h
         (-p.friction_coefficient * lambda / std::sqrt(v_t.squaredNorm() + v_s * v_s)) * v_t;
   }
   const Vec3 force_on_tool_C = friction_on_tool_C - lambda * Vec3::UnitY();
-  h_e.head<3>() = -(R_WC_ * force_on_tool_C);
-}
-
-Vec6 peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W,
-                       const Vec6& tool_twist_W) {
-  Vec6 h_e;
-  PeelingEnvironment(p).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e);
+  h_e.linear() = -(X_WC_.rotation() * force_on_tool_C);
   return h_e;
 }
 
-void motionInFrame(const Pose& x_WC, const Mat3& R_WC, const Motion& motion_W, Motion& m_C) {
-  m_C.pose.p = pointInFrame(x_WC, R_WC, motion_W.pose.p);
-  m_C.pose.q = x_WC.q.conjugate() * motion_W.pose.q;
-  m_C.twist = unrotateSpatial(R_WC, motion_W.twist);                // Eq. 48 inverted
-  m_C.acceleration = unrotateSpatial(R_WC, motion_W.acceleration);  // Eq. 49 inverted
+SpatialForce peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose& tool_W,
+                               const SpatialVelocity& tool_twist_W) {
+  return PeelingEnvironment(p).toolWrench(tool_W.p, tool_twist_W.linear());
 }
 
-Motion motionInFrame(const Pose& x_WC, const Motion& motion_W) {
+Motion motionInFrame(const RigidTransform& X_WC, const Motion& motion_W) {
   Motion m_C;
-  motionInFrame(x_WC, x_WC.q.toRotationMatrix(), motion_W, m_C);
+  m_C.pose.p = pointInFrame(X_WC, motion_W.pose.p);
+  m_C.pose.q = X_WC.quaternion().conjugate() * motion_W.pose.q;
+  m_C.twist = unrotateSpatial(X_WC.rotation(), motion_W.twist);                // Eq. 48 inverted
+  m_C.acceleration = unrotateSpatial(X_WC.rotation(), motion_W.acceleration);  // Eq. 49 inverted
   return m_C;
 }
 

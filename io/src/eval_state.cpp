@@ -27,7 +27,7 @@ Motion readDesiredMotion(const YamlValue& desired) {
 }
 
 /// One wrench [fx, fy, fz, tx, ty, tz] per arm, in scenario order.
-void readArmWrenchList(const YamlValue& list, std::vector<Vec6>& wrenches) {
+void readArmWrenchList(const YamlValue& list, std::vector<SpatialForce>& wrenches) {
   list.requireSequenceOfSize(wrenches.size(),
                              "wrenches [fx, fy, fz, tx, ty, tz], one per arm of the scenario");
   for (std::size_t i = 0; i < wrenches.size(); ++i) wrenches[i] = readVector<6>(list.at(i));

@@ -99,13 +99,6 @@ CooperativeModel makeCooperativeModel(ObjectParameters object, std::vector<ArmPa
 
 namespace {
 
-/// m == s I exactly (then s is set).
-bool scalarMultipleOfIdentity(const Mat3& m, double& s) {
-  s = m(0, 0);
-  return m(1, 1) == s && m(2, 2) == s && m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 0) == 0.0 &&
-         m(1, 2) == 0.0 && m(2, 0) == 0.0 && m(2, 1) == 0.0;
-}
-
 /// S(a) A, column by column (a x A_j).
 inline Mat3 skewTimes(const Vec3& a, const Mat3& A) {
   Mat3 r;
@@ -182,53 +175,51 @@ inline void rotateSymmetric(const Mat3& R, const Mat3& A, Mat3& out) {
   out << o00, o10, o20, o10, o11, o21, o20, o21, o22;
 }
 
-/// M v for a parameter that is isotropic (scalar s) or not (matrix M).
-inline Vec3 apply(bool isotropic, double s, const Mat3& M, const Vec3& v) {
-  if (isotropic) return s * v;
-  Vec3 r;
-  r.noalias() = M * v;
-  return r;
-}
-
 }  // namespace
+
+ScalarOrMatrix3::ScalarOrMatrix3(const Mat3& m) : matrix_(m), scalar_(m(0, 0)) {
+  is_scalar_ = m(1, 1) == scalar_ && m(2, 2) == scalar_ && m(0, 1) == 0.0 && m(0, 2) == 0.0 &&
+               m(1, 0) == 0.0 && m(1, 2) == 0.0 && m(2, 0) == 0.0 && m(2, 1) == 0.0;
+}
 
 CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arms.size()) {
   ModelConstants& c = constants;
   c.arms.resize(model.arms.size());
   c.total_mass = model.object.mass;
-  c.isotropic_object_inertia = scalarMultipleOfIdentity(model.object.inertia, c.object_inertia);
+  c.object_inertia = ScalarOrMatrix3(model.object.inertia);
   for (std::size_t i = 0; i < model.arms.size(); ++i) {
     const ArmParameters& arm = model.arms[i];
     ArmConstants& a = c.arms[i];
-    a.isotropic_inertia = scalarMultipleOfIdentity(arm.inertia, a.inertia);
-    if (a.isotropic_inertia) {
+    a.inertia = ScalarOrMatrix3(arm.inertia);
+    a.damping = ScalarOrMatrix3(arm.damping);
+    a.stiffness = ScalarOrMatrix3(arm.stiffness);
+    a.rot_damping = ScalarOrMatrix3(arm.rot_damping);
+    a.rot_stiffness = ScalarOrMatrix3(arm.rot_stiffness);
+    if (a.inertia.isScalar()) {
       a.inertia_O = arm.inertia;
     } else {
       rotateSymmetric(arm.grasp.q.toRotationMatrix(), arm.inertia, a.inertia_O);
     }
-    a.isotropic_damping = scalarMultipleOfIdentity(arm.damping, a.damping);
-    a.isotropic_stiffness = scalarMultipleOfIdentity(arm.stiffness, a.stiffness);
-    a.isotropic_rot_damping = scalarMultipleOfIdentity(arm.rot_damping, a.rot_damping);
-    a.isotropic_rot_stiffness = scalarMultipleOfIdentity(arm.rot_stiffness, a.rot_stiffness);
     const Vec3& p = arm.grasp.p;
     const Vec3 mp = arm.mass * p;
     c.total_mass += arm.mass;
     c.mass_moment_O += mp;
     c.mass_second_moment_O.noalias() += mp * p.transpose();
     c.arm_inertia_sum_O += a.inertia_O;
-    if (a.isotropic_damping) {
-      c.damping_moment_O += a.damping * p;
+    if (a.damping.isScalar()) {
+      const double d = a.damping.scalar();
+      c.damping_moment_O += d * p;
       // d (|p|^2 I - p p^T) = d S(p) S(p)^T
-      c.damping_inertia_O.noalias() -= (a.damping * p) * p.transpose();
-      c.damping_inertia_O.diagonal().array() += a.damping * p.squaredNorm();
-      c.has_isotropic_damping = c.has_isotropic_damping || a.damping != 0.0;
+      c.damping_inertia_O.noalias() -= (d * p) * p.transpose();
+      c.damping_inertia_O.diagonal().array() += d * p.squaredNorm();
+      c.has_scalar_damping = c.has_scalar_damping || d != 0.0;
     } else {
-      c.has_anisotropic_damping = true;
+      c.has_matrix_damping = true;
     }
-    if (a.isotropic_stiffness) {
-      c.stiffness_moment_O += a.stiffness * p;
+    if (a.stiffness.isScalar()) {
+      c.stiffness_moment_O += a.stiffness.scalar() * p;
     } else {
-      c.has_anisotropic_stiffness = true;
+      c.has_matrix_stiffness = true;
     }
     c.damping_sum += arm.damping;
     c.rot_damping_sum += arm.rot_damping;
@@ -253,11 +244,6 @@ CooperativeData::CooperativeData(const CooperativeModel& model) : arms(model.arm
   const Eigen::LLT<Mat6> factorization(H);
   llt.H_O_inverse = factorization.solve(Mat6::Identity());
   llt.H_O_inverse = 0.5 * (llt.H_O_inverse + llt.H_O_inverse.transpose()).eval();
-}
-
-// H^-1 b = T (H^O)^-1 T^T b, T = diag(R_WO, R_WO).
-void InertiaInverse::solve(const Vec6& b, Vec6& x) const {
-  applyRotatedOperator(R_WO, H_O_inverse, b, x);
 }
 
 // Eq. 8 (grasp points of the actual and the desired object: textbook::graspPoint), the pose
@@ -288,7 +274,7 @@ namespace {
 /// with a = a_i^d, v = v_i^d).
 inline Vec3 armInertiaDampingForce(const ArmParameters& arm, const ArmConstants& ac,
                                    const Vec3& acceleration, const Vec3& velocity) {
-  return arm.mass * acceleration + apply(ac.isotropic_damping, ac.damping, arm.damping, velocity);
+  return arm.mass * acceleration + ac.damping * velocity;
 }
 
 }  // namespace
@@ -299,18 +285,18 @@ void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
                        const ObjectState& state, const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
   const Mat3& R = data.R_WO;
-  if (c.isotropic_object_inertia) {
-    data.J_o_W = c.object_inertia * Mat3::Identity();
+  if (c.object_inertia.isScalar()) {
+    data.J_o_W = c.object_inertia.matrix();
   } else {
     rotateSymmetric(R, model.object.inertia, data.J_o_W);
   }
   // The EE orientation error equals the object's: q_i (x) conj(q_i^d) =
   // q_o ^O q_i conj(^O q_i) conj(q_o^d) = q_o (x) conj(q_o^d), so e(q_i, q_i^d) = e(q_o, q_o^d).
   const Vec3 e_o = data.pose_error.tail<3>();
-  const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
-  const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
-  const Vec3 a_d = input.desired.acceleration.head<3>();
-  const Vec3 alpha_d = input.desired.acceleration.tail<3>();
+  const Vec3 v = state.twist.linear(), w = state.twist.angular();
+  const Vec3 v_d = input.desired.twist.linear(), w_d = input.desired.twist.angular();
+  const Vec3 a_d = input.desired.acceleration.linear();
+  const Vec3 alpha_d = input.desired.acceleration.angular();
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     const ArmConstants& ac = c.arms[i];
@@ -320,10 +306,10 @@ void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
     const Vec3 u = w.cross(p);
     a.actual.pose.p = state.pose.p + p;            // Eq. 8
     a.actual.pose.q = state.pose.q * arm.grasp.q;  // Eq. 8
-    a.actual.twist.head<3>() = v + u;              // Eq. 9
-    a.actual.twist.tail<3>() = w;
+    a.actual.twist.linear() = v + u;               // Eq. 9
+    a.actual.twist.angular() = w;
     // J_i^W = R_WXi J_i R_WXi^T = R_WO J_i^O R_WO^T
-    if (ac.isotropic_inertia) {
+    if (ac.inertia.isScalar()) {
       a.J_W = ac.inertia_O;
     } else {
       rotateSymmetric(R, ac.inertia_O, a.J_W);
@@ -332,34 +318,29 @@ void computeArmMotions(const CooperativeModel& model, CooperativeData& data,
     const Vec3 u_d = w_d.cross(p_d);
     a.desired.pose.p = input.desired.pose.p + p_d;
     a.desired.pose.q = input.desired.pose.q * arm.grasp.q;
-    a.desired.twist.head<3>() = v_d + u_d;
-    a.desired.twist.tail<3>() = w_d;
-    a.desired.acceleration.head<3>() = a_d + alpha_d.cross(p_d) + w_d.cross(u_d);
-    a.desired.acceleration.tail<3>() = alpha_d;
-    a.velocity_bias.head<3>() = w.cross(u);  // Eq. 10, velocity term
-    a.velocity_bias.tail<3>().setZero();
-    a.gyroscopic.head<3>().setZero();
-    if (ac.isotropic_inertia) {
-      a.gyroscopic.tail<3>().setZero();  // w x (J w) = 0 for J = j I
+    a.desired.twist.linear() = v_d + u_d;
+    a.desired.twist.angular() = w_d;
+    a.desired.acceleration.linear() = a_d + alpha_d.cross(p_d) + w_d.cross(u_d);
+    a.desired.acceleration.angular() = alpha_d;
+    a.velocity_bias.linear() = w.cross(u);  // Eq. 10, velocity term
+    a.velocity_bias.angular().setZero();
+    a.gyroscopic.linear().setZero();
+    if (ac.inertia.isScalar()) {
+      a.gyroscopic.angular().setZero();  // w x (J w) = 0 for J = j I
     } else {
-      a.gyroscopic.tail<3>() = w.cross(a.J_W * w);
+      a.gyroscopic.angular() = w.cross(a.J_W * w);
     }
-    a.spring_wrench.head<3>() = apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness,
-                                      a.desired.pose.p - a.actual.pose.p);
-    // -kappa_i e(q_i, q_i^d)
-    a.spring_wrench.tail<3>() =
-        -apply(ac.isotropic_rot_stiffness, ac.rot_stiffness, arm.rot_stiffness, e_o);
+    a.spring_wrench.linear() = ac.stiffness * (a.desired.pose.p - a.actual.pose.p);
+    a.spring_wrench.angular() = -(ac.rot_stiffness * e_o);  // -kappa_i e(q_i, q_i^d)
     // Eq. 7: F_i = M_i xdd_i^d + D_i (xd_i^d - xd_i) + K_i (x_i^d - x_i) + h_i^d + h~_i
-    const Vec6& h_d = input.arm_wrenches[i];
-    const Vec6& h_t = input.arm_disturbances[i];
-    a.impedance_force.head<3>() =
-        armInertiaDampingForce(arm, ac, a.desired.acceleration.head<3>(),
-                               a.desired.twist.head<3>() - a.actual.twist.head<3>()) +
-        a.spring_wrench.head<3>() + h_d.head<3>() + h_t.head<3>();
-    a.impedance_force.tail<3>() =
-        a.J_W * alpha_d +
-        apply(ac.isotropic_rot_damping, ac.rot_damping, arm.rot_damping, w_d - w) +
-        a.spring_wrench.tail<3>() + h_d.tail<3>() + h_t.tail<3>();
+    const SpatialForce& h_d = input.arm_wrenches[i];
+    const SpatialForce& h_t = input.arm_disturbances[i];
+    a.impedance_force.linear() =
+        armInertiaDampingForce(arm, ac, a.desired.acceleration.linear(),
+                               a.desired.twist.linear() - a.actual.twist.linear()) +
+        a.spring_wrench.linear() + h_d.linear() + h_t.linear();
+    a.impedance_force.angular() = a.J_W * alpha_d + ac.rot_damping * (w_d - w) +
+                                  a.spring_wrench.angular() + h_d.angular() + h_t.angular();
   }
 }
 
@@ -387,7 +368,7 @@ void computeInertiaMatrix(const CooperativeModel& model, CooperativeData& data) 
 // C22 = rotC(H22): the rotational term of one body whose {O} inertia H22^O is constant.
 void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
                            const ObjectState& state) {
-  const Vec3 w = state.twist.tail<3>();
+  const Vec3 w = state.twist.angular();
   const Mat3 H22 = data.H.block<3, 3>(3, 3);
   data.C.block<6, 3>(0, 0).setZero();
   const Vec3 b = w.cross(data.mass_moment);
@@ -400,7 +381,7 @@ void computeCoriolisMatrix(const CooperativeModel& model, CooperativeData& data,
 // p_oi)^T, C22 = C_o22 + sum S_pi m_i S_w S_pi^T = S_w J_o + S(sum m_i (w . p_oi) p_oi).
 void computeCoriolisMatrixAsPrinted(const CooperativeModel& model, CooperativeData& data,
                                     const ObjectState& state) {
-  const Vec3 w = state.twist.tail<3>();
+  const Vec3 w = state.twist.angular();
   const Mat3 Sw = skew(w);
   Mat3 J_o_W, mass_second_moment;
   rotateSymmetric(data.R_WO, model.object.inertia, J_o_W);
@@ -420,18 +401,18 @@ void computeDampingMatrix(const CooperativeModel& model, CooperativeData& data) 
   // D21 and D22 accumulate in scalars (see Mat3Accumulator).
   Mat3Accumulator D21, D22;
   D22.set(c.rot_damping_sum);
-  if (c.has_isotropic_damping) {
+  if (c.has_scalar_damping) {
     Mat3 inertia;  // R_WO (sum d_i S(^O p_oi) S(^O p_oi)^T) R_WO^T
     rotateSymmetric(data.R_WO, c.damping_inertia_O, inertia);
     D21.addSkew(data.R_WO * c.damping_moment_O);
     D22.add(inertia);
   }
-  if (c.has_anisotropic_damping) {
+  if (c.has_matrix_damping) {
     for (int i = 0; i < model.numArms(); ++i) {
-      if (c.arms[i].isotropic_damping) continue;
+      if (c.arms[i].damping.isScalar()) continue;
       const Vec3& p = data.arms[i].p_oi;
       Mat3Accumulator Sd;  // S_pi d_i
-      Sd.addSkewTimes(p, model.arms[i].damping);
+      Sd.addSkewTimes(p, c.arms[i].damping.matrix());
       D21.add(Sd.m);
       // S d S^T = S (S d)^T (d symmetric)
       D22.addSkewTimes(p, [&Sd](int r, int j) { return Sd.m[j][r]; });
@@ -449,10 +430,10 @@ void computeStiffnessMatrix(const CooperativeModel& model, CooperativeData& data
   const ModelConstants& c = data.constants;
   Mat3Accumulator K21;
   K21.addSkew(data.R_WO * c.stiffness_moment_O);
-  if (c.has_anisotropic_stiffness) {
+  if (c.has_matrix_stiffness) {
     for (int i = 0; i < model.numArms(); ++i) {
-      if (c.arms[i].isotropic_stiffness) continue;
-      K21.addSkewTimes(data.arms[i].p_oi, model.arms[i].stiffness);  // S_pi k_i
+      if (c.arms[i].stiffness.isScalar()) continue;
+      K21.addSkewTimes(data.arms[i].p_oi, c.arms[i].stiffness.matrix());  // S_pi k_i
     }
   }
   data.K.block<3, 3>(0, 0) = c.stiffness_sum;
@@ -476,9 +457,9 @@ template <class Visit>
 Vec3 visitInputForces(const CooperativeModel& model, const CooperativeData& data,
                       const CooperativeInput& input, Visit&& visit) {
   const ModelConstants& c = data.constants;
-  const Vec3 v_d = input.desired.twist.head<3>(), w_d = input.desired.twist.tail<3>();
-  const Vec3 a_d = input.desired.acceleration.head<3>();
-  const Vec3 alpha_d = input.desired.acceleration.tail<3>();
+  const Vec3 v_d = input.desired.twist.linear(), w_d = input.desired.twist.angular();
+  const Vec3 a_d = input.desired.acceleration.linear();
+  const Vec3 alpha_d = input.desired.acceleration.angular();
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmParameters& arm = model.arms[i];
     const ArmConstants& ac = c.arms[i];
@@ -487,7 +468,7 @@ Vec3 visitInputForces(const CooperativeModel& model, const CooperativeData& data
     const Vec3 u_d = w_d.cross(p_d);
     const Vec3 f_xd =
         armInertiaDampingForce(arm, ac, a_d + alpha_d.cross(p_d) + w_d.cross(u_d), v_d + u_d);
-    const Vec3 f_r = apply(ac.isotropic_stiffness, ac.stiffness, arm.stiffness, p - p_d);
+    const Vec3 f_r = ac.stiffness * (p - p_d);
     visit(p, f_xd, f_r, input.arm_wrenches[i], input.arm_disturbances[i]);
   }
   return data.R_WO * (c.arm_inertia_sum_O * (data.R_WO.transpose() * alpha_d)) +
@@ -502,30 +483,36 @@ void computeInputWrenches(const CooperativeModel& model, CooperativeData& data,
                           const ObjectState& state, const CooperativeInput& input) {
   Vec3 f_xd = Vec3::Zero(), t_xd = Vec3::Zero(), f_r = Vec3::Zero(), t_r = Vec3::Zero();
   Vec3 f_od = Vec3::Zero(), t_od = Vec3::Zero();
-  Vec3 f_xt = input.object_disturbance.head<3>(), t_xt = input.object_disturbance.tail<3>();
-  t_xd += visitInputForces(
-      model, data, input,
-      [&](const Vec3& p, const Vec3& f_xd_i, const Vec3& f_r_i, const Vec6& h_d, const Vec6& h_t) {
-        f_xd += f_xd_i;
-        t_xd += p.cross(f_xd_i);
-        f_r += f_r_i;
-        t_r += p.cross(f_r_i);
-        f_od += h_d.head<3>();
-        t_od += h_d.tail<3>() + p.cross(h_d.head<3>());
-        f_xt += h_t.head<3>();
-        t_xt += h_t.tail<3>() + p.cross(h_t.head<3>());
-      });
+  Vec3 f_xt = input.object_disturbance.linear(), t_xt = input.object_disturbance.angular();
+  t_xd += visitInputForces(model, data, input,
+                           [&](const Vec3& p, const Vec3& f_xd_i, const Vec3& f_r_i,
+                               const SpatialForce& h_d, const SpatialForce& h_t) {
+                             f_xd += f_xd_i;
+                             t_xd += p.cross(f_xd_i);
+                             f_r += f_r_i;
+                             t_r += p.cross(f_r_i);
+                             f_od += h_d.linear();
+                             t_od += h_d.angular() + p.cross(h_d.linear());
+                             f_xt += h_t.linear();
+                             t_xt += h_t.angular() + p.cross(h_t.linear());
+                           });
   data.h_xd << f_xd, t_xd;
   data.h_r << f_r, t_r;
   data.h_od << f_od, t_od;
   data.h_x_tilde << f_xt, t_xt;
-  data.h_g.head<3>() = -model.object.mass * model.gravity;
-  data.h_g.tail<3>().setZero();
+  data.h_g.linear() = -model.object.mass * model.gravity;
+  data.h_g.angular().setZero();
   data.tool_wrench_on_com = shiftWrench(data.p_ot, input.tool_wrench);  // J_e^T h_e
   (void)state;
 }
 
 namespace {
+
+/// InertiaInverse::solve with the result stored where it is read next instead of returned (a
+/// measured choice of the fast path: docs/performance.md, "Store forwarding").
+inline void solveInto(const InertiaInverse& inverse, const Vec6& b, Vec6& x) {
+  detail::applyRotatedOperatorInto(inverse.R_WO, inverse.H_O_inverse, b, x);
+}
 
 void computeEquation13Terms(const CooperativeModel& model, CooperativeData& data,
                             const ObjectState& state, const CooperativeInput& input) {
@@ -541,13 +528,13 @@ void computeEquation13Terms(const CooperativeModel& model, CooperativeData& data
 // [f; t] = C xd + D xd + K (x_o - x_o^d), summed in force and torque halves
 // (docs/performance.md).
 Vec6 equation13Rhs(const CooperativeData& data, const Vec3& f, const Vec3& t) {
-  const auto force = [](const Vec6& h) { return h.head<3>(); };
-  const auto torque = [](const Vec6& h) { return h.tail<3>(); };
   Vec6 rhs;
-  rhs.head<3>() = force(data.h_xd) - force(data.h_r) + force(data.h_od) -
-                  force(data.tool_wrench_on_com) + force(data.h_x_tilde) - force(data.h_g) - f;
-  rhs.tail<3>() = torque(data.h_xd) - torque(data.h_r) + torque(data.h_od) -
-                  torque(data.tool_wrench_on_com) + torque(data.h_x_tilde) - torque(data.h_g) - t;
+  rhs.head<3>() = data.h_xd.linear() - data.h_r.linear() + data.h_od.linear() -
+                  data.tool_wrench_on_com.linear() + data.h_x_tilde.linear() - data.h_g.linear() -
+                  f;
+  rhs.tail<3>() = data.h_xd.angular() - data.h_r.angular() + data.h_od.angular() -
+                  data.tool_wrench_on_com.angular() + data.h_x_tilde.angular() -
+                  data.h_g.angular() - t;
   return rhs;
 }
 
@@ -556,23 +543,23 @@ Vec6 equation13Rhs(const CooperativeData& data, const Vec3& f, const Vec3& t) {
 /// product per arm (p_oi x the arm's summed force) instead of one per term.
 void inputWrenchSum(const CooperativeModel& model, const CooperativeData& data,
                     const CooperativeInput& input, Vec3& force, Vec3& torque) {
-  Vec3 f = input.object_disturbance.head<3>() - input.tool_wrench.head<3>() +
+  Vec3 f = input.object_disturbance.linear() - input.tool_wrench.linear() +
            model.object.mass * model.gravity;  // h~_o - J_e^T h_e - h_g (force)
-  Vec3 t = input.object_disturbance.tail<3>() - input.tool_wrench.tail<3>() -
-           data.p_ot.cross(input.tool_wrench.head<3>());
-  t += visitInputForces(
-      model, data, input,
-      [&](const Vec3& p, const Vec3& f_xd, const Vec3& f_r, const Vec6& h_d, const Vec6& h_t) {
-        const Vec3 f_i = f_xd - f_r + h_d.head<3>() + h_t.head<3>();
-        f += f_i;
-        t += p.cross(f_i) + h_d.tail<3>() + h_t.tail<3>();
-      });
+  Vec3 t = input.object_disturbance.angular() - input.tool_wrench.angular() -
+           data.p_ot.cross(input.tool_wrench.linear());
+  t += visitInputForces(model, data, input,
+                        [&](const Vec3& p, const Vec3& f_xd, const Vec3& f_r,
+                            const SpatialForce& h_d, const SpatialForce& h_t) {
+                          const Vec3 f_i = f_xd - f_r + h_d.linear() + h_t.linear();
+                          f += f_i;
+                          t += p.cross(f_i) + h_d.angular() + h_t.angular();
+                        });
   force = f;
   torque = t;
 }
 
-const Vec6& solveEquation13(CooperativeData& data, const ObjectState& state) {
-  const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
+const SpatialAcceleration& solveEquation13(CooperativeData& data, const ObjectState& state) {
+  const Vec3 v = state.twist.linear(), w = state.twist.angular();
   const Vec3 e_p = data.pose_error.head<3>(), e_o = data.pose_error.tail<3>();
   // C xd (C has zero left columns), D xd, K (x_o - x_o^d) with K = [K11, 0; K21, K22]
   Vec3 f, t;
@@ -585,7 +572,7 @@ const Vec6& solveEquation13(CooperativeData& data, const ObjectState& state) {
   f.noalias() += data.K.block<3, 3>(0, 0) * e_p;
   t.noalias() += data.K.block<3, 3>(3, 0) * e_p;
   t.noalias() += data.K.block<3, 3>(3, 3) * e_o;
-  data.llt.solve(equation13Rhs(data, f, t), data.acceleration);
+  solveInto(data.llt, equation13Rhs(data, f, t), data.acceleration);
   return data.acceleration;
 }
 
@@ -598,8 +585,9 @@ void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
 }
 
 // Eq. 13 (textbook::forwardAcceleration), solved with InertiaInverse.
-const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
-                                const ObjectState& state, const CooperativeInput& input) {
+const SpatialAcceleration& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
+                                               const ObjectState& state,
+                                               const CooperativeInput& input) {
   computeEquation13Terms(model, data, state, input);
   return solveEquation13(data, state);
 }
@@ -612,14 +600,16 @@ const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& 
 //    sum d_i p_oi x v_i = m_d x v + R_WO D^O R_WO^T w, m_d = R_WO sum d_i ^O p_oi,
 //    D^O = sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T);
 //  K e = [K11 e_p; sum p_oi x k_i e_p + K22 e_o], over the isotropic k_i: (R_WO s_k) x e_p.
-const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, CooperativeData& data,
-                                          const ObjectState& state, const CooperativeInput& input) {
+const SpatialAcceleration& forwardAccelerationMatrixFree(const CooperativeModel& model,
+                                                         CooperativeData& data,
+                                                         const ObjectState& state,
+                                                         const CooperativeInput& input) {
   const ModelConstants& c = data.constants;
   computeArmKinematics(model, data, state, input);
   Vec3 f_in, t_in;
   inputWrenchSum(model, data, input, f_in, t_in);
   const Mat3& R = data.R_WO;
-  const Vec3 v = state.twist.head<3>(), w = state.twist.tail<3>();
+  const Vec3 v = state.twist.linear(), w = state.twist.angular();
   const Vec3 w_O = R.transpose() * w;
   const Vec3 e_p = data.pose_error.head<3>(), e_o = data.pose_error.tail<3>();
   // C xd
@@ -628,7 +618,7 @@ const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, Coopera
   // D xd
   f += c.damping_sum * v;
   t += c.rot_damping_sum * w;
-  if (c.has_isotropic_damping) {
+  if (c.has_scalar_damping) {
     const Vec3 m_d = R * c.damping_moment_O;
     f += w.cross(m_d);
     t += m_d.cross(v) + R * (c.damping_inertia_O * w_O);
@@ -636,46 +626,48 @@ const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, Coopera
   // K e
   f += c.stiffness_sum * e_p;
   t += (R * c.stiffness_moment_O).cross(e_p) + c.rot_stiffness_sum * e_o;
-  if (c.has_anisotropic_damping || c.has_anisotropic_stiffness) {
+  if (c.has_matrix_damping || c.has_matrix_stiffness) {
     for (int i = 0; i < model.numArms(); ++i) {
       const ArmConstants& ac = c.arms[i];
       const Vec3& p = data.arms[i].p_oi;
-      if (!ac.isotropic_damping) {
-        const Vec3 u = model.arms[i].damping * w.cross(p);  // d_i (v_i - v)
+      if (!ac.damping.isScalar()) {
+        const Vec3 u = ac.damping.matrix() * w.cross(p);  // d_i (v_i - v)
         f += u;
-        t += p.cross(u + model.arms[i].damping * v);
+        t += p.cross(u + ac.damping.matrix() * v);
       }
-      if (!ac.isotropic_stiffness) t += p.cross(model.arms[i].stiffness * e_p);
+      if (!ac.stiffness.isScalar()) t += p.cross(ac.stiffness.matrix() * e_p);
     }
   }
   Vec6 rhs;
   rhs << f_in - f, t_in - t;
-  data.llt.solve(rhs, data.acceleration);
+  solveInto(data.llt, rhs, data.acceleration);
   return data.acceleration;
 }
 
 // Eq. 38 with Eq. 10 (textbook::forwardDynamics' grasp wrenches): h_i = F_i - M_i (A_i xdd_o + b_i)
 // - [0; w x J_i w].
 void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
-                          const ObjectState& state, const Vec6& acceleration) {
-  const Vec3 a_o = acceleration.head<3>(), alpha = acceleration.tail<3>();
+                          const ObjectState& state, const SpatialAcceleration& acceleration) {
+  const Vec3 a_o = acceleration.linear(), alpha = acceleration.angular();
   for (int i = 0; i < model.numArms(); ++i) {
     const ArmConstants& ac = data.constants.arms[i];
     ArmData& a = data.arms[i];
     // Eq. 10 (Eq. 51): a_i = a_o + alpha x p_oi + w x (w x p_oi)
-    const Vec3 a_i = a_o + alpha.cross(a.p_oi) + a.velocity_bias.head<3>();
-    a.actual.acceleration.head<3>() = a_i;
-    a.actual.acceleration.tail<3>() = alpha;
-    a.grasp_wrench.head<3>() = a.impedance_force.head<3>() - model.arms[i].mass * a_i;
-    const Vec3 J_alpha = ac.isotropic_inertia ? Vec3(ac.inertia * alpha) : Vec3(a.J_W * alpha);
-    a.grasp_wrench.tail<3>() = a.impedance_force.tail<3>() - J_alpha - a.gyroscopic.tail<3>();
+    const Vec3 a_i = a_o + alpha.cross(a.p_oi) + a.velocity_bias.linear();
+    a.actual.acceleration.linear() = a_i;
+    a.actual.acceleration.angular() = alpha;
+    a.grasp_wrench.linear() = a.impedance_force.linear() - model.arms[i].mass * a_i;
+    const Vec3 J_alpha =
+        ac.inertia.isScalar() ? Vec3(ac.inertia.scalar() * alpha) : Vec3(a.J_W * alpha);
+    a.grasp_wrench.angular() = a.impedance_force.angular() - J_alpha - a.gyroscopic.angular();
   }
   (void)state;
 }
 
 // Eq. 13 and 38 (textbook::forwardDynamics).
-const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
-                            const ObjectState& state, const CooperativeInput& input) {
+const SpatialAcceleration& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
+                                           const ObjectState& state,
+                                           const CooperativeInput& input) {
   computeReducedModel(model, data, state, input);
   solveEquation13(data, state);
   computeGraspWrenches(model, data, state, data.acceleration);
@@ -688,7 +680,7 @@ double computeStorageFunction(const CooperativeModel& model, CooperativeData& da
   const Vec6& xd = state.twist;
   const Vec6& e = data.pose_error;
   data.storage =
-      0.5 * xd.dot(data.H * xd) + 0.5 * e.dot(data.K * e) + state.pose.p.dot(data.h_g.head<3>());
+      0.5 * xd.dot(data.H * xd) + 0.5 * e.dot(data.K * e) + state.pose.p.dot(data.h_g.linear());
   (void)model;
   return data.storage;
 }

@@ -81,8 +81,7 @@ void RigidGraspPseudoInverse::apply(const Mat3& R_WO, const std::vector<Vec3>& p
                                     const Vec6& h_o, VecX& h) const {
   const int n = static_cast<int>(p_oi.size());
   assert(h.size() == 6 * n);
-  Vec6 y;
-  applyRotatedOperator(R_WO, GGt_O_inverse_, h_o, y);
+  const Vec6 y = applyRotatedOperator(R_WO, GGt_O_inverse_, h_o);
   const Vec3 y_f = y.head<3>(), y_t = y.tail<3>();
   for (int i = 0; i < n; ++i) setGraspBlockTransposeTimes(p_oi[i], y_f, y_t, h.segment<6>(6 * i));
 }

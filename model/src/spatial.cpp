@@ -29,40 +29,48 @@ Pose composePose(const Pose& x_AB, const Pose& x_BC) {
 }
 
 // Eq. 46
-Vec6 composeTwist(const Pose& x_AB, const Vec6& V_AB, const Pose& x_BC, const Vec6& V_BC) {
+SpatialVelocity composeTwist(const Pose& x_AB, const SpatialVelocity& V_AB, const Pose& x_BC,
+                             const SpatialVelocity& V_BC) {
   const Mat3 R = x_AB.q.toRotationMatrix();
   const Vec3 p_bc = R * x_BC.p;
-  Vec6 V_AC = shiftTwist(p_bc, V_AB);
-  V_AC.head<3>() += R * V_BC.head<3>();
-  V_AC.tail<3>() += R * V_BC.tail<3>();
+  SpatialVelocity V_AC = shiftTwist(p_bc, V_AB);
+  V_AC.linear() += R * V_BC.linear();
+  V_AC.angular() += R * V_BC.angular();
   return V_AC;
 }
 
 namespace {
 // Eq. 47 with the factor on the linear Coriolis term as a parameter: 2 holds, 1 is printed.
-Vec6 composeAccelerationImpl(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB, const Pose& x_BC,
-                             const Vec6& V_BC, const Vec6& A_BC, double coriolis_factor) {
+SpatialAcceleration composeAccelerationImpl(const Pose& x_AB, const SpatialVelocity& V_AB,
+                                            const SpatialAcceleration& A_AB, const Pose& x_BC,
+                                            const SpatialVelocity& V_BC,
+                                            const SpatialAcceleration& A_BC,
+                                            double coriolis_factor) {
   const Mat3 R = x_AB.q.toRotationMatrix();
   const Vec3 p_bc = R * x_BC.p;
-  const Vec3 w_b = V_AB.tail<3>();
-  Vec6 A_AC = shiftAcceleration(p_bc, V_AB, A_AB);
-  const Vec3 v_bc = R * V_BC.head<3>();
-  const Vec3 w_bc = R * V_BC.tail<3>();
-  A_AC.head<3>() += R * A_BC.head<3>() + coriolis_factor * w_b.cross(v_bc);
-  A_AC.tail<3>() += R * A_BC.tail<3>() + w_b.cross(w_bc);
+  const Vec3 w_b = V_AB.angular();
+  SpatialAcceleration A_AC = shiftAcceleration(p_bc, V_AB, A_AB);
+  const Vec3 v_bc = R * V_BC.linear();
+  const Vec3 w_bc = R * V_BC.angular();
+  A_AC.linear() += R * A_BC.linear() + coriolis_factor * w_b.cross(v_bc);
+  A_AC.angular() += R * A_BC.angular() + w_b.cross(w_bc);
   return A_AC;
 }
 }  // namespace
 
 // Eq. 47 (form that holds)
-Vec6 composeAcceleration(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB, const Pose& x_BC,
-                         const Vec6& V_BC, const Vec6& A_BC) {
+SpatialAcceleration composeAcceleration(const Pose& x_AB, const SpatialVelocity& V_AB,
+                                        const SpatialAcceleration& A_AB, const Pose& x_BC,
+                                        const SpatialVelocity& V_BC,
+                                        const SpatialAcceleration& A_BC) {
   return composeAccelerationImpl(x_AB, V_AB, A_AB, x_BC, V_BC, A_BC, 2.0);
 }
 
 // Eq. 47 (as printed)
-Vec6 composeAccelerationAsPrinted(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB,
-                                  const Pose& x_BC, const Vec6& V_BC, const Vec6& A_BC) {
+SpatialAcceleration composeAccelerationAsPrinted(const Pose& x_AB, const SpatialVelocity& V_AB,
+                                                 const SpatialAcceleration& A_AB, const Pose& x_BC,
+                                                 const SpatialVelocity& V_BC,
+                                                 const SpatialAcceleration& A_BC) {
   return composeAccelerationImpl(x_AB, V_AB, A_AB, x_BC, V_BC, A_BC, 1.0);
 }
 

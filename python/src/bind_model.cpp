@@ -57,8 +57,9 @@ Vec13 stateToArray(const ObjectState& s) {
   return x;
 }
 
-void setArmWrenches(std::vector<Vec6>& target, py::handle value, const std::string& name) {
-  target = toVec6List(value, name, static_cast<int>(target.size()));
+void setArmWrenches(std::vector<SpatialForce>& target, py::handle value, const std::string& name) {
+  const std::vector<Vec6> list = toVec6List(value, name, static_cast<int>(target.size()));
+  target.assign(list.begin(), list.end());
 }
 
 py::dict armDataDict(const ArmData& a) {

@@ -132,7 +132,7 @@ InputFunction bindInputs(const control::CentralizedController& controller,
     input.object_disturbance = held_disturbance;
     for (Vec6& h : input.arm_disturbances) h.setZero();
     const ToolPoint tool = toolPoint(model, state);
-    contact.toolWrench(tool.p_Wt, tool.v_Wt, input.tool_wrench);
+    input.tool_wrench = contact.toolWrench(tool.p_Wt, tool.v_Wt);
   };
 }
 
@@ -311,7 +311,7 @@ class RecordingObserver final : public ClosedLoopObserver {
         result_(result),
         n_(s.model.numArms()),
         decimation_(std::max(1L, std::lround(s.controller.rate / s.simulation.output_rate))),
-        R_WC_(s.controller.constraint_frame.q.toRotationMatrix()),
+        X_WC_(s.controller.constraint_frame),
         grasp_wrenches_(static_cast<std::size_t>(n_), Vec6::Zero()),
         stacked_(VecX::Zero(6 * n_)),
         scratch_(VecX::Zero(6 * n_)),
@@ -327,7 +327,6 @@ class RecordingObserver final : public ClosedLoopObserver {
   void onStep(const StepView& v) override {
     const bool output_row = v.k % decimation_ == 0;
     if (!output_row && !options_.on_step) return;
-    const Pose& x_WC = s_.controller.constraint_frame;
     const control::ToolReference& reference = v.task->reference();
     TrajectorySample row;
     row.t = v.t;
@@ -340,12 +339,12 @@ class RecordingObserver final : public ClosedLoopObserver {
     row.object_wrench_commanded = v.out->object_wrench_target;
     row.phase = v.task->phaseCode();
     row.leg = v.task->legIndex();
-    row.reference_wrench = rotateSpatial(R_WC_, reference.wrench);
-    row.reference_position = x_WC.p + R_WC_ * reference.pose.p;
+    row.reference_wrench = rotateSpatial(X_WC_.rotation(), reference.wrench);
+    row.reference_position = X_WC_ * reference.pose.p;
     row.tool_position_C = v.tool_C.pose.p;
     row.tool_twist_C = v.tool_C.twist;
     row.tool_wrench_C = v.h_e_C;
-    row.measured_wrench_C = unrotateSpatial(R_WC_, v.h_e_measured);
+    row.measured_wrench_C = unrotateSpatial(X_WC_.rotation(), v.h_e_measured);
     row.reference_wrench_C = reference.wrench;
     row.reference_position_C = reference.pose.p;
     row.reference_velocity_C = reference.twist.head<3>();
@@ -377,7 +376,7 @@ class RecordingObserver final : public ClosedLoopObserver {
   RunResult& result_;
   int n_;
   long decimation_;
-  Mat3 R_WC_;
+  RigidTransform X_WC_;  ///< the constraint frame {C}
   std::vector<Vec6> grasp_wrenches_;
   VecX stacked_, scratch_;
   std::vector<Vec3> p_oi_;
@@ -395,7 +394,7 @@ ClosedLoop::ClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOptio
       noise_(options.noise && s.noise.enabled),
       controller_(s.controllerModel(), s.controller),
       contact_(makeContactModel(s)),
-      R_WC_(s.controller.constraint_frame.q.toRotationMatrix()),
+      X_WC_(s.controller.constraint_frame),
       t0_(s.simulation.start_time),
       dt_(controller_.period()),
       state_(s.simulation.initial_state) {
@@ -417,7 +416,7 @@ ClosedLoop::ClosedLoop(const ClosedLoopScenario& s, Plant& plant, const RunOptio
   const ToolPoint tool = toolPoint(model, state_);
   const Pose tool_W{tool.p_Wt, state_.pose.q * model.object.tool.q};
   Pose tool0_C;
-  tool0_C.p = control::pointInFrame(s.controller.constraint_frame, R_WC_, tool_W.p);
+  tool0_C.p = control::pointInFrame(X_WC_, tool_W.p);
   tool0_C.q = s.controller.constraint_frame.q.conjugate() * tool_W.q;
   task_ = makeTaskSupervisor(s, t0_, tool0_C);
   try {
@@ -472,14 +471,14 @@ bool ClosedLoop::step() {
   const Vec3 p_ot = state_.pose.q * model.object.tool.p;
   v.p_Wt = state_.pose.p + p_ot;
   v.v_Wt = state_.twist.head<3>() + state_.twist.tail<3>().cross(p_ot);
-  const Pose& x_WC = s_.controller.constraint_frame;
-  v.tool_C.pose.p = control::pointInFrame(x_WC, R_WC_, v.p_Wt);
-  v.tool_C.pose.q = x_WC.q.conjugate() * (state_.pose.q * model.object.tool.q);
-  v.tool_C.twist << R_WC_.transpose() * v.v_Wt, R_WC_.transpose() * state_.twist.tail<3>();
-  contact_->toolWrench(v.p_Wt, v.v_Wt, v.h_e);
+  const Mat3& R_WC = X_WC_.rotation();
+  v.tool_C.pose.p = control::pointInFrame(X_WC_, v.p_Wt);
+  v.tool_C.pose.q = X_WC_.quaternion().conjugate() * (state_.pose.q * model.object.tool.q);
+  v.tool_C.twist << R_WC.transpose() * v.v_Wt, R_WC.transpose() * state_.twist.angular();
+  v.h_e = contact_->toolWrench(v.p_Wt, v.v_Wt);
   v.h_e_measured = v.h_e;
   if (noise_) v.h_e_measured += noise_sources_->sensor.at(t - t0_);
-  v.h_e_C = unrotateSpatial(R_WC_, v.h_e);
+  v.h_e_C = unrotateSpatial(R_WC, v.h_e);
   // Supervise and control; the held inputs of the period [t_k, t_k+1) written once.
   v.event = task_->update(t, v.tool_C) || k == 0;
   if (v.event) controller_.setForceAxes(task_->forceAxes());

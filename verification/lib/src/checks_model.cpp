@@ -82,8 +82,7 @@ CheckResult checkReducedVsNewtonEuler(const CheckContext& context) {
         const Vec6 rhs = data.h_xd - data.h_r + data.h_od - data.tool_wrench_on_com +
                          data.h_x_tilde - data.h_g - data.D * state.twist -
                          data.K * data.pose_error;
-        Vec6 acc_printed;
-        data.llt.solve(rhs - data.C_as_printed * state.twist, acc_printed);
+        const Vec6 acc_printed = data.llt.solve(rhs - data.C_as_printed * state.twist);
         (anisotropic ? printed_c_aniso : printed_c_iso)
             .update(relativeError(acc_printed, ne.object_acceleration), at);
         ++r.samples;
@@ -433,8 +432,9 @@ CheckResult checkAppendixB(const CheckContext& context) {
       const PoseFunction x_ac1 = [&](double s) { return composePose(fixed_ab, bc.pose(s)); };
       const Vec6 V1 = differentiatedTwist(x_ac1, t, h);
       const Vec6 A1 = differentiatedAcceleration(x_ac1, t, h);
-      e48.update((rotateSpatial(P_ab.q, V_bc) - V1).norm() / std::max(V1.norm(), 1.0), at);
-      e49.update((rotateSpatial(P_ab.q, A_bc) - A1).norm() / std::max(A1.norm(), 1.0), at);
+      const Mat3 R_ab = P_ab.q.toRotationMatrix();
+      e48.update((rotateSpatial(R_ab, V_bc) - V1).norm() / std::max(V1.norm(), 1.0), at);
+      e49.update((rotateSpatial(R_ab, A_bc) - A1).norm() / std::max(A1.norm(), 1.0), at);
     }
     // Eq. 50-51, Case II: {C} fixed in {B}
     {

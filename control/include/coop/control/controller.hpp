@@ -117,7 +117,7 @@ class CentralizedController {
  private:
   CooperativeModel model_;
   ControllerParameters parameters_;
-  Mat3 R_WC_;  ///< the constraint frame's rotation (constant)
+  RigidTransform X_WC_;  ///< the constraint frame {C} (constant)
   double period_;
   bool has_target_ = false;
   std::vector<Vec3> p_oi_;

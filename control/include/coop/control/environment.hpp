@@ -48,9 +48,9 @@ double depthOfCut(const PeelingEnvironmentParameters& parameters, const Vec3& p_
 class ContactModel {
  public:
   virtual ~ContactModel() = default;
-  /// h_e (6, world, about the tool point) into `h_e` for the tool point's position p_Wt [m]
-  /// and velocity v_Wt [m/s] (3 each, world).
-  virtual void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const = 0;
+  /// h_e (6, world, about the tool point) for the tool point's position p_Wt [m] and velocity
+  /// v_Wt [m/s] (3 each, world).
+  virtual SpatialForce toolWrench(const Vec3& p_Wt, const Vec3& v_Wt) const = 0;
 };
 
 /// Eq. 36 with the surface's rotation R_WC formed once (the plants call it at every
@@ -60,36 +60,30 @@ class PeelingEnvironment final : public ContactModel {
   /// Copies the parameters (not validated here: see validate()).
   explicit PeelingEnvironment(const PeelingEnvironmentParameters& parameters);
   /// h_e (6, world, about the tool point) for the tool point's position p_Wt and velocity
-  /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on. h_e is an output
-  /// argument, and the function inline: the plants call this at every derivative evaluation,
-  /// and a Vec6 returned through memory, or a Vec3 argument stored just before the call, is
-  /// read with wider loads than it was stored with, which stalls.
-  void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const override;
+  /// v_Wt (3 each, world): all of the tool's motion that Eq. 36 depends on.
+  SpatialForce toolWrench(const Vec3& p_Wt, const Vec3& v_Wt) const override;
   /// The parameters it was built with.
   const PeelingEnvironmentParameters& parameters() const { return parameters_; }
 
  private:
   PeelingEnvironmentParameters parameters_;
-  Mat3 R_WC_;
+  RigidTransform X_WC_;  ///< the surface {C}
 };
 
 // Eq. 36 (design §6)
-inline void PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v, Vec6& h_e) const {
+inline SpatialForce PeelingEnvironment::toolWrench(const Vec3& p_Wt, const Vec3& v) const {
   const PeelingEnvironmentParameters& p = parameters_;
-  const double d_m = depthBelowSurface(R_WC_.col(1), p.surface.p, p_Wt);
-  if (d_m == 0.0) {
-    h_e.setZero();
-    return;
-  }
-  const double vx_C = R_WC_.col(0).dot(v), vz_C = R_WC_.col(2).dot(v);  // tangential, in {C}
+  const Mat3& R_WC = X_WC_.rotation();
+  const double d_m = depthBelowSurface(R_WC.col(1), X_WC_.translation(), p_Wt);
+  if (d_m == 0.0) return SpatialForce();
+  const double vx_C = R_WC.col(0).dot(v), vz_C = R_WC.col(2).dot(v);  // tangential, in {C}
   const double speed = std::sqrt(vx_C * vx_C + vz_C * vz_C);
   // On the tool, in {C}:
   const Vec3 force_on_tool_C(-p.force_coefficient * d_m * vx_C, -p.normal_coefficient * d_m * speed,
                              -p.force_coefficient * d_m * vz_C);
   const double torque_on_tool_C_y = -p.torque_coefficient * d_m * speed;  // about ^C y only
   // h_e = -(wrench on the tool), world components.
-  h_e.head<3>().noalias() = -(R_WC_ * force_on_tool_C);
-  h_e.tail<3>() = -torque_on_tool_C_y * R_WC_.col(1);
+  return SpatialForce(-(R_WC * force_on_tool_C), -torque_on_tool_C_y * R_WC.col(1));
 }
 
 /// Tangential friction of the compliant surface.
@@ -127,42 +121,35 @@ class SpringDamperContact final : public ContactModel {
   SpringDamperContact(const Pose& surface, const SpringDamperParameters& parameters);
   /// The contact law above: h_e (6, world, about the tool point; zero torque) for the tool
   /// point's position p_Wt [m] and velocity v_Wt [m/s] (3 each, world).
-  void toolWrench(const Vec3& p_Wt, const Vec3& v_Wt, Vec6& h_e) const override;
+  SpatialForce toolWrench(const Vec3& p_Wt, const Vec3& v_Wt) const override;
   /// The parameters it was built with.
   const SpringDamperParameters& parameters() const { return parameters_; }
 
  private:
-  Pose surface_;
+  RigidTransform X_WC_;  ///< the surface {C}
   SpringDamperParameters parameters_;
-  Mat3 R_WC_;
 };
 
 /// No environment (free motion): h_e = 0 everywhere.
 class NoContact final : public ContactModel {
  public:
-  void toolWrench(const Vec3&, const Vec3&, Vec6& h_e) const override { h_e.setZero(); }
+  SpatialForce toolWrench(const Vec3&, const Vec3&) const override { return SpatialForce(); }
 };
 
 /// Eq. 36: h_e (6, world, about the tool point) for the tool frame's pose and twist (world);
-/// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.head<3>(), h_e).
-Vec6 peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,
-                       const Vec6& tool_twist_W);
+/// PeelingEnvironment(parameters).toolWrench(tool_W.p, tool_twist_W.linear()).
+SpatialForce peelingToolWrench(const PeelingEnvironmentParameters& parameters, const Pose& tool_W,
+                               const SpatialVelocity& tool_twist_W);
 
-/// Pose, twist and acceleration of a frame fixed in {W} ({C}) seen from {C}: ^C x = x_WC^-1 x,
-/// twist and acceleration rotated into {C} (Eq. 45 inverted, Eq. 48-49 with R_WC^T).
-Motion motionInFrame(const Pose& x_WC, const Motion& motion_W);
-/// motionInFrame into `m_C` with R_WC (3 x 3) formed once by the caller (x_WC is constant in
-/// a run: the controller and the simulation loop keep its rotation matrix).
-void motionInFrame(const Pose& x_WC, const Mat3& R_WC, const Motion& motion_W, Motion& m_C);
+/// Pose, twist and acceleration of a frame, given in {W}, seen from a frame {C} fixed in {W}:
+/// ^C x = x_WC^-1 x, twist and acceleration rotated into {C} (Eq. 45 inverted, Eq. 48-49 with
+/// R_WC^T). X_WC: {C} in {W} (a Pose converts; a caller that keeps a RigidTransform forms
+/// R_WC once).
+Motion motionInFrame(const RigidTransform& X_WC, const Motion& motion_W);
 
-/// ^C p = R_WC^T (p_W - p_WC): a point (world) in {C}'s components (motionInFrame's position),
-/// with R_WC (3 x 3) formed once by the caller.
-inline Vec3 pointInFrame(const Pose& x_WC, const Mat3& R_WC, const Vec3& p_W) {
-  return R_WC.transpose() * (p_W - x_WC.p);
-}
-/// pointInFrame with R_WC formed from x_WC.
-inline Vec3 pointInFrame(const Pose& x_WC, const Vec3& p_W) {
-  return pointInFrame(x_WC, x_WC.q.toRotationMatrix(), p_W);
+/// ^C p = R_WC^T (p_W - p_WC): a point (world) in {C}'s components (motionInFrame's position).
+inline Vec3 pointInFrame(const RigidTransform& X_WC, const Vec3& p_W) {
+  return X_WC.inverseTimes(p_W);
 }
 
 }  // namespace coop::control

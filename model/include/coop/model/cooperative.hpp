@@ -87,22 +87,22 @@ bool isSymmetric(const Mat3& m);
 
 /// Object state: pose of {O} (COM) in {W} and twist [v; w] of the COM (world).
 struct ObjectState {
-  Pose pose;                  ///< x_o: p_o (COM, world) and q_o (R_WO)
-  Vec6 twist = Vec6::Zero();  ///< xd_o = [v; w]: COM velocity and angular velocity (world)
+  Pose pose;              ///< x_o: p_o (COM, world) and q_o (R_WO)
+  SpatialVelocity twist;  ///< xd_o = [v; w]: COM velocity and angular velocity (world)
 };
 
 /// Inputs of Eq. 13 for one evaluation. Sized for N arms by the constructor; reuse it.
 struct CooperativeInput {
   /// Inputs for `num_arms` arms, all wrenches zero and the desired motion at rest at the origin.
   explicit CooperativeInput(int num_arms = 0)
-      : arm_wrenches(num_arms, Vec6::Zero()), arm_disturbances(num_arms, Vec6::Zero()) {}
+      : arm_wrenches(num_arms), arm_disturbances(num_arms) {}
 
-  Motion desired;                          ///< x_o^d, xd_o^d, xdd_o^d of {O} (world)
-  std::vector<Vec6> arm_wrenches;          ///< h_i^d (N): world, about grasp point i
-  Vec6 tool_wrench = Vec6::Zero();         ///< h_e: wrench the tool exerts on the environment
-                                           ///< (world, about the tool point); -h_e acts on {O}
-  Vec6 object_disturbance = Vec6::Zero();  ///< h~_o: wrench on the object about its COM
-  std::vector<Vec6> arm_disturbances;      ///< h~_i (N): world, about grasp point i
+  Motion desired;                              ///< x_o^d, xd_o^d, xdd_o^d of {O} (world)
+  std::vector<SpatialForce> arm_wrenches;      ///< h_i^d (N): world, about grasp point i
+  SpatialForce tool_wrench;                    ///< h_e: wrench the tool exerts on the environment
+                                               ///< (world, about the tool point); -h_e acts on {O}
+  SpatialForce object_disturbance;             ///< h~_o: wrench on the object about its COM
+  std::vector<SpatialForce> arm_disturbances;  ///< h~_i (N): world, about grasp point i
 };
 
 /// Inputs of Eq. 13 as a function of time and object state, for the plants' integrators
@@ -121,33 +121,56 @@ struct ArmData {
   Mat3 J_W = Mat3::Zero();           ///< J_i in world components (R_WXi J_i R_WXi^T)
   Motion actual;                     ///< x_i, xd_i of {X_i} by Eq. 8-9 (acceleration: Eq. 10)
   Motion desired;                    ///< x_i^d, xd_i^d, xdd_i^d by Eq. 8-10 from the desired object
-  Vec6 spring_wrench = Vec6::Zero();    ///< K_i (x_i^d - x_i): [k (p^d - p); -kappa e(q, q^d)]
-  Vec6 impedance_force = Vec6::Zero();  ///< F_i of Eq. 7 (world, about the grasp point)
-  Vec6 velocity_bias = Vec6::Zero();    ///< b_i = [w x (w x p_oi); 0] of Eq. 10
-  Vec6 gyroscopic = Vec6::Zero();       ///< [0; w x J_i w], the term Eq. 14-15 leave out
-  Vec6 grasp_wrench = Vec6::Zero();     ///< h_i (Eq. 38): EE i on the object, about grasp pt
+  SpatialForce spring_wrench;        ///< K_i (x_i^d - x_i): [k (p^d - p); -kappa e(q, q^d)]
+  SpatialForce impedance_force;      ///< F_i of Eq. 7 (world, about the grasp point)
+  SpatialAcceleration velocity_bias;  ///< b_i = [w x (w x p_oi); 0] of Eq. 10
+  SpatialForce gyroscopic;            ///< [0; w x J_i w], the term Eq. 14-15 leave out
+  SpatialForce grasp_wrench;          ///< h_i (Eq. 38): EE i on the object, about grasp pt
+};
+
+/// A 3 x 3 parameter that is either a scalar multiple of I or a full matrix (J_i, d_i, k_i,
+/// delta_i, kappa_i, J_o), classified once from its matrix. Its products are scalar ones when it
+/// is s I, so the evaluation needs no flag of its own per parameter.
+class ScalarOrMatrix3 {
+ public:
+  ScalarOrMatrix3() = default;
+  /// Classifies m: scalar when m == s I exactly (every off-diagonal entry 0, equal diagonal).
+  explicit ScalarOrMatrix3(const Mat3& m);
+
+  /// True when the parameter is scalar() I.
+  bool isScalar() const { return is_scalar_; }
+  /// s of s I. @pre isScalar()
+  double scalar() const { return scalar_; }
+  /// The parameter as a matrix, in either case.
+  const Mat3& matrix() const { return matrix_; }
+  /// The product with v (3): s v, or M v.
+  Vec3 operator*(const Vec3& v) const {
+    if (is_scalar_) return scalar_ * v;
+    Vec3 r;
+    r.noalias() = matrix_ * v;
+    return r;
+  }
+
+ private:
+  Mat3 matrix_ = Mat3::Zero();
+  double scalar_ = 0.0;
+  bool is_scalar_ = true;
 };
 
 /// Per-model constants of one arm, derived from its parameters once (CooperativeData's
-/// constructor). A parameter that is exactly a scalar multiple of I is flagged isotropic and
-/// its scalar kept: the evaluation then uses scalar products instead of 3 x 3 ones.
+/// constructor).
 struct ArmConstants {
-  Mat3 inertia_O = Mat3::Identity();     ///< R_OXi J_i R_OXi^T: J_i in object components
-  bool isotropic_inertia = false;        ///< J_i = inertia I
-  bool isotropic_damping = false;        ///< d_i = damping I
-  bool isotropic_stiffness = false;      ///< k_i = stiffness I
-  bool isotropic_rot_damping = false;    ///< delta_i = rot_damping I
-  bool isotropic_rot_stiffness = false;  ///< kappa_i = rot_stiffness I
-  double inertia = 0.0;                  ///< the scalar of J_i when isotropic_inertia
-  double damping = 0.0;                  ///< the scalar of d_i when isotropic_damping
-  double stiffness = 0.0;                ///< the scalar of k_i when isotropic_stiffness
-  double rot_damping = 0.0;              ///< the scalar of delta_i when isotropic_rot_damping
-  double rot_stiffness = 0.0;            ///< the scalar of kappa_i when isotropic_rot_stiffness
+  Mat3 inertia_O = Mat3::Identity();  ///< R_OXi J_i R_OXi^T: J_i in object components
+  ScalarOrMatrix3 inertia;            ///< J_i (in {X_i}; when scalar, the same in every frame)
+  ScalarOrMatrix3 damping;            ///< d_i, world frame
+  ScalarOrMatrix3 stiffness;          ///< k_i, world frame
+  ScalarOrMatrix3 rot_damping;        ///< delta_i, world frame
+  ScalarOrMatrix3 rot_stiffness;      ///< kappa_i, world frame
 };
 
 /// Per-model constants of the whole system (CooperativeData's constructor). Sums "over the
-/// isotropic arms" run over the arms whose parameter is a scalar multiple of I; the others are
-/// added arm by arm in each evaluation.
+/// scalar arms" run over the arms whose parameter is a scalar multiple of I (ScalarOrMatrix3);
+/// the others are added arm by arm in each evaluation.
 struct ModelConstants {
   std::vector<ArmConstants> arms;            ///< per arm, in the model's order
   double total_mass = 0.0;                   ///< M = m_o + sum m_i (H11 = M I, Eq. 14)
@@ -155,19 +178,19 @@ struct ModelConstants {
   Mat3 mass_second_moment_O = Mat3::Zero();  ///< sum m_i ^O p_oi ^O p_oi^T
   Mat3 arm_inertia_sum_O = Mat3::Zero();     ///< sum_i R_OXi J_i R_OXi^T (object components)
   Mat3 inertia_sum_O = Mat3::Zero();         ///< J_o + arm_inertia_sum_O
-  Vec3 damping_moment_O = Vec3::Zero();      ///< sum d_i ^O p_oi over the isotropic d_i
-  Vec3 stiffness_moment_O = Vec3::Zero();    ///< sum k_i ^O p_oi over the isotropic k_i
-  Mat3 damping_inertia_O = Mat3::Zero();   ///< sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T), iso d_i
-  Mat3 H22_O = Mat3::Identity();           ///< lower-right block of H^O (Eq. 14 at R_WO = I)
-  bool has_isotropic_damping = false;      ///< some d_i is a (nonzero) multiple of I
-  bool has_anisotropic_damping = false;    ///< some d_i is not a multiple of I
-  bool has_anisotropic_stiffness = false;  ///< some k_i is not a multiple of I
-  Mat3 damping_sum = Mat3::Zero();         ///< sum d_i (D11, Eq. 16)
-  Mat3 rot_damping_sum = Mat3::Zero();     ///< sum delta_i (part of D22)
-  Mat3 stiffness_sum = Mat3::Zero();       ///< sum k_i (K11, Eq. 17)
-  Mat3 rot_stiffness_sum = Mat3::Zero();   ///< sum kappa_i (K22)
-  bool isotropic_object_inertia = false;   ///< J_o = object_inertia I
-  double object_inertia = 0.0;             ///< the scalar of J_o when isotropic_object_inertia
+  Vec3 damping_moment_O = Vec3::Zero();      ///< sum d_i ^O p_oi over the scalar d_i
+  Vec3 stiffness_moment_O = Vec3::Zero();    ///< sum k_i ^O p_oi over the scalar k_i
+  Mat3 damping_inertia_O =
+      Mat3::Zero();                     ///< sum d_i (|^O p_oi|^2 I - ^O p_oi ^O p_oi^T), scalar d_i
+  Mat3 H22_O = Mat3::Identity();        ///< lower-right block of H^O (Eq. 14 at R_WO = I)
+  bool has_scalar_damping = false;      ///< some d_i is a (nonzero) multiple of I
+  bool has_matrix_damping = false;      ///< some d_i is not a multiple of I
+  bool has_matrix_stiffness = false;    ///< some k_i is not a multiple of I
+  Mat3 damping_sum = Mat3::Zero();      ///< sum d_i (D11, Eq. 16)
+  Mat3 rot_damping_sum = Mat3::Zero();  ///< sum delta_i (part of D22)
+  Mat3 stiffness_sum = Mat3::Zero();    ///< sum k_i (K11, Eq. 17)
+  Mat3 rot_stiffness_sum = Mat3::Zero();  ///< sum kappa_i (K22)
+  ScalarOrMatrix3 object_inertia;         ///< J_o (in {O})
 };
 
 /// H^-1 (Eq. 14) without a factorization per evaluation. H is a congruence of a constant:
@@ -176,9 +199,9 @@ struct ModelConstants {
 /// object). Its inverse is computed once (CooperativeData's constructor); each evaluation sets
 /// R_WO, and solve(b) = T (H^O)^-1 T^T b.
 struct InertiaInverse {
-  /// Solves H x = b (6, world components) for the current R_WO. x is an output argument
-  /// (docs/performance.md).
-  void solve(const Vec6& b, Vec6& x) const;
+  /// H^-1 b = T (H^O)^-1 T^T b: the solution x of H x = b (6, world components) for the
+  /// current R_WO.
+  Vec6 solve(const Vec6& b) const { return applyRotatedOperator(R_WO, H_O_inverse, b); }
 
   Mat6 H_O_inverse = Mat6::Identity();  ///< (H^O)^-1, constant
   Mat3 R_WO = Mat3::Identity();         ///< object orientation of the current evaluation
@@ -201,22 +224,22 @@ struct CooperativeData {
   Vec6 pose_error = Vec6::Zero();   ///< x_o - x_o^d = [p_o - p_o^d; e(q_o, q_o^d)]
   Vec3 mass_moment = Vec3::Zero();  ///< sum m_i p_oi (world)
 
-  Mat6 H = Mat6::Zero();                   ///< Eq. 14 (with J in world components)
-  Mat6 C = Mat6::Zero();                   ///< Christoffel-consistent C incl. gyroscopic terms
-  Mat6 C_as_printed = Mat6::Zero();        ///< Eq. 15 as printed (C_o22 = S(w) J_o)
-  Mat6 D = Mat6::Zero();                   ///< Eq. 16
-  Mat6 K = Mat6::Zero();                   ///< Eq. 17
-  Vec6 h_xd = Vec6::Zero();                ///< Eq. 18
-  Vec6 h_r = Vec6::Zero();                 ///< Eq. 19
-  Vec6 h_od = Vec6::Zero();                ///< Eq. 20
-  Vec6 h_x_tilde = Vec6::Zero();           ///< Eq. 21
-  Vec6 h_g = Vec6::Zero();                 ///< gravity wrench [-m_o g; 0]
-  Vec6 tool_wrench_on_com = Vec6::Zero();  ///< J_e^T h_e (Eq. 5-6, sign that holds)
-  Vec6 acceleration = Vec6::Zero();        ///< xdd_o = [a_COM; alpha] (world), Eq. 13 solved
-  double storage = 0.0;                    ///< V of Eq. 27
+  Mat6 H = Mat6::Zero();             ///< Eq. 14 (with J in world components)
+  Mat6 C = Mat6::Zero();             ///< Christoffel-consistent C incl. gyroscopic terms
+  Mat6 C_as_printed = Mat6::Zero();  ///< Eq. 15 as printed (C_o22 = S(w) J_o)
+  Mat6 D = Mat6::Zero();             ///< Eq. 16
+  Mat6 K = Mat6::Zero();             ///< Eq. 17
+  SpatialForce h_xd;                 ///< Eq. 18
+  SpatialForce h_r;                  ///< Eq. 19
+  SpatialForce h_od;                 ///< Eq. 20
+  SpatialForce h_x_tilde;            ///< Eq. 21
+  SpatialForce h_g;                  ///< gravity wrench [-m_o g; 0]
+  SpatialForce tool_wrench_on_com;   ///< J_e^T h_e (Eq. 5-6, sign that holds)
+  SpatialAcceleration acceleration;  ///< xdd_o = [a_COM; alpha] (world), Eq. 13 solved
+  double storage = 0.0;              ///< V of Eq. 27
 
   /// H^-1 for the current orientation (see InertiaInverse; computeArmKinematics sets it):
-  /// llt.solve(b, x) solves H x = b.
+  /// llt.solve(b) solves H x = b.
   InertiaInverse llt;
 };
 
@@ -288,8 +311,9 @@ void computeReducedModel(const CooperativeModel& model, CooperativeData& data,
 /// (data.acceleration, returned). What an integrator needs; the benchmark's evaluation.
 /// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
 /// sized for model.numArms().
-const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
-                                const ObjectState& state, const CooperativeInput& input);
+const SpatialAcceleration& forwardAcceleration(const CooperativeModel& model, CooperativeData& data,
+                                               const ObjectState& state,
+                                               const CooperativeInput& input);
 
 /// Eq. 13 solved for xdd_o (data.acceleration, returned) without forming H, C, D or K: their
 /// products with xd and with the pose error are evaluated as wrenches (C xd = [w x (w x b);
@@ -301,21 +325,23 @@ const Vec6& forwardAcceleration(const CooperativeModel& model, CooperativeData& 
 /// separate terms as they were.
 /// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
 /// sized for model.numArms().
-const Vec6& forwardAccelerationMatrixFree(const CooperativeModel& model, CooperativeData& data,
-                                          const ObjectState& state, const CooperativeInput& input);
+const SpatialAcceleration& forwardAccelerationMatrixFree(const CooperativeModel& model,
+                                                         CooperativeData& data,
+                                                         const ObjectState& state,
+                                                         const CooperativeInput& input);
 
 /// Forward dynamics: computeReducedModel, then solve Eq. 13 for xdd_o (data.acceleration) and
 /// the grasp wrenches h_i of Eq. 38 (data.arms[i].grasp_wrench). Returns data.acceleration,
 /// equal to forwardAcceleration's.
 /// @pre `data` was constructed from `model`; state.pose.q is a unit quaternion; `input` is
 /// sized for model.numArms().
-const Vec6& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
-                            const ObjectState& state, const CooperativeInput& input);
+const SpatialAcceleration& forwardDynamics(const CooperativeModel& model, CooperativeData& data,
+                                           const ObjectState& state, const CooperativeInput& input);
 
 /// Grasp wrenches h_i (Eq. 38) for a given object acceleration (after computeReducedModel).
 /// @pre computeReducedModel ran at `state`; `acceleration` (6, [a_COM; alpha], world).
 void computeGraspWrenches(const CooperativeModel& model, CooperativeData& data,
-                          const ObjectState& state, const Vec6& acceleration);
+                          const ObjectState& state, const SpatialAcceleration& acceleration);
 
 /// Eq. 27 as printed: V = 1/2 xd^T H xd + 1/2 (x_o - x_o^d)^T K (x_o - x_o^d) + x_o^T h_g,
 /// with x_o - x_o^d = data.pose_error and x_o^T h_g = p_o . f_g. Needs computeReducedModel.

@@ -21,8 +21,7 @@ using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;  ///< 6 x 6N: the grasp 
 /// Eq. 8-10: motion of end-effector frame {X_i} rigidly grasped at ^O x_i (pose of {X_i} in
 /// {O}) from the object's motion (pose, twist, acceleration of {O} in {W}).
 /// Eq. 8 is Eq. 45, Eq. 9 is Eq. 50 and Eq. 10 is Eq. 51 with {A} = {W}, {B} = {O}, {C} = {X_i}.
-/// (Inline: it is in every control step and every reduced-plant evaluation, and a Motion
-/// returned through memory is copied by wider loads than its halves were stored with.)
+/// (Inline: it is in every control step and every reduced-plant evaluation; docs/performance.md.)
 /// `p_oi` (3, world) = R_WO ^O p_oi, the grasp point relative to {O}'s origin, when the caller
 /// has it (the controller forms R_WO once per step).
 inline Motion rigidGraspMotion(const Motion& object, const Pose& grasp_O, const Vec3& p_oi) {

@@ -25,6 +25,57 @@ using Mat3 = Eigen::Matrix3d;              ///< a 3 x 3 matrix: rotation, inerti
 using Mat6 = Eigen::Matrix<double, 6, 6>;  ///< a 6 x 6 matrix: H, C, D, K of Eq. 13, gains
 using Quat = Eigen::Quaterniond;           ///< a unit quaternion (Eigen stores x, y, z, w)
 
+/// A 6-vector in coop's [linear; angular] order with its halves named: the common base of
+/// SpatialVelocity (a twist [v; w]), SpatialAcceleration ([a; alpha]) and SpatialForce (a wrench
+/// [f; tau]). It is a Vec6, so every Eigen operation applies and a Vec6 expression converts to
+/// it, but one kind does not convert to another: passing a wrench where a twist is expected does
+/// not compile. Default: zero.
+template <class Kind>
+class SpatialVector : public Vec6 {
+ public:
+  SpatialVector() : Vec6(Vec6::Zero()) {}
+  /// [linear; angular] from the two parts (3 each).
+  SpatialVector(const Vec3& linear, const Vec3& angular) {
+    head<3>() = linear;
+    tail<3>() = angular;
+  }
+  /// From any 6-vector expression (implicit, as Vec6 is).
+  template <class Derived>
+  SpatialVector(const Eigen::MatrixBase<Derived>& v)
+      : Vec6(v) {}  // NOLINT(google-explicit-constructor)
+  /// Assigns any 6-vector expression.
+  template <class Derived>
+  SpatialVector& operator=(const Eigen::MatrixBase<Derived>& v) {
+    Vec6::operator=(v);
+    return *this;
+  }
+  /// Not from another kind of spatial vector.
+  template <class OtherKind>
+  SpatialVector(const SpatialVector<OtherKind>&) = delete;
+  template <class OtherKind>
+  SpatialVector& operator=(const SpatialVector<OtherKind>&) = delete;
+
+  /// The linear part (3): v, a or f.
+  Eigen::VectorBlock<Vec6, 3> linear() { return head<3>(); }
+  /// The linear part (3), read-only.
+  Eigen::VectorBlock<const Vec6, 3> linear() const { return head<3>(); }
+  /// The angular part (3): w, alpha or tau.
+  Eigen::VectorBlock<Vec6, 3> angular() { return tail<3>(); }
+  /// The angular part (3), read-only.
+  Eigen::VectorBlock<const Vec6, 3> angular() const { return tail<3>(); }
+};
+
+struct VelocityKind;      ///< tag of SpatialVelocity
+struct AccelerationKind;  ///< tag of SpatialAcceleration
+struct ForceKind;         ///< tag of SpatialForce
+/// A twist [v; w] (6): velocity of a point (the frame origin or the COM named) and angular
+/// velocity [m/s, rad/s].
+using SpatialVelocity = SpatialVector<VelocityKind>;
+/// A spatial acceleration [a; alpha] (6) of a named point [m/s^2, rad/s^2].
+using SpatialAcceleration = SpatialVector<AccelerationKind>;
+/// A wrench [f; tau] (6) with the torque about a named point [N, N m].
+using SpatialForce = SpatialVector<ForceKind>;
+
 /// Pose x_AB = [p_AB; q_AB] of frame {B} in frame {A}: origin position (3, in {A}) and
 /// orientation (unit quaternion, R_AB maps {B} components to {A} components).
 struct Pose {
@@ -36,8 +87,36 @@ struct Pose {
 /// frame origin and in the components of the frame the pose is measured in.
 struct Motion {
   Pose pose;                         ///< x: the frame's pose
-  Vec6 twist = Vec6::Zero();         ///< xd = [v; w] of the origin (6) [m/s, rad/s]
-  Vec6 acceleration = Vec6::Zero();  ///< xdd = [a; alpha] of the origin (6) [m/s^2, rad/s^2]
+  SpatialVelocity twist;             ///< xd = [v; w] of the origin (6) [m/s, rad/s]
+  SpatialAcceleration acceleration;  ///< xdd = [a; alpha] of the origin (6) [m/s^2, rad/s^2]
+};
+
+/// A pose x_AB with its rotation matrix R_AB formed once, for a frame that many products rotate
+/// by (a constraint frame, a surface): one type instead of a Pose and a Mat3 passed side by
+/// side. Converts from a Pose.
+class RigidTransform {
+ public:
+  RigidTransform() = default;
+  /// x_AB and R_AB = R(q_AB) (implicit: every Pose is one).
+  RigidTransform(const Pose& x_AB)  // NOLINT(google-explicit-constructor)
+      : pose_(x_AB), R_AB_(x_AB.q.toRotationMatrix()) {}
+
+  /// x_AB.
+  const Pose& pose() const { return pose_; }
+  /// p_AB: the origin of {B} (3, {A} components).
+  const Vec3& translation() const { return pose_.p; }
+  /// q_AB.
+  const Quat& quaternion() const { return pose_.q; }
+  /// R_AB (3 x 3): maps {B} components to {A} components.
+  const Mat3& rotation() const { return R_AB_; }
+  /// ^A p = p_AB + R_AB ^B p: a point given in {B} (Eq. 45's position).
+  Vec3 operator*(const Vec3& p_B) const { return pose_.p + R_AB_ * p_B; }
+  /// ^B p = R_AB^T (^A p - p_AB): a point given in {A}, in {B} components.
+  Vec3 inverseTimes(const Vec3& p_A) const { return R_AB_.transpose() * (p_A - pose_.p); }
+
+ private:
+  Pose pose_;
+  Mat3 R_AB_ = Mat3::Identity();
 };
 
 /// Cross-product matrix: skew(a) * b == a.cross(b).  The paper's S_p (Eq. 14-21).
@@ -99,8 +178,7 @@ inline Quat normalizedQuaternion(const Quat& q) {
 }
 
 /// Integrate a unit quaternion over dt with a constant world angular velocity w (exact).
-/// Inline: the controller extrapolates its desired motion at every derivative evaluation, and
-/// a Quat returned through memory is read back with wider loads than it was stored with.
+/// Inline: it is in every derivative evaluation of the closed loop (docs/performance.md).
 /// dq = [cos(theta/2); sin(theta/2) w/|w|], theta = |w| dt; below theta/2 = 1e-2 cos and
 /// sin(x)/x from their series (terms to x^8 and x^6: truncation below 1e-21, so the same to
 /// rounding, without the two library calls).
@@ -109,9 +187,7 @@ inline Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt) {
   if (x2 == 0.0) return q;
   double c, s_over_speed;  // cos(half), sin(half) / speed
   if (x2 < 1e-4) {
-    // Horner with the reciprocals as constants: a division per term is a chain of ~15-cycle
-    // divisions (they took 3 % of the paper scenario's time: the controller's desired motion
-    // is extrapolated at every derivative evaluation).
+    // Horner with the reciprocals as constants, not a division per term (docs/performance.md).
     constexpr double k2 = 1.0 / 2.0, k6 = 1.0 / 6.0, k12 = 1.0 / 12.0, k20 = 1.0 / 20.0;
     constexpr double k30 = 1.0 / 30.0, k42 = 1.0 / 42.0, k56 = 1.0 / 56.0;
     c = 1.0 - k2 * x2 * (1.0 - k12 * x2 * (1.0 - k30 * x2 * (1.0 - k56 * x2)));
@@ -139,7 +215,8 @@ Pose composePose(const Pose& x_AB, const Pose& x_BC);
 
 /// Eq. 46: ^A xd_ac = [I, -^A p_bc x; 0, I] ^A xd_ab + diag(R_AB, R_AB) ^B xd_bc,
 /// with ^A p_bc = R_AB ^B p_bc.
-Vec6 composeTwist(const Pose& x_AB, const Vec6& V_AB, const Pose& x_BC, const Vec6& V_BC);
+SpatialVelocity composeTwist(const Pose& x_AB, const SpatialVelocity& V_AB, const Pose& x_BC,
+                             const SpatialVelocity& V_BC);
 
 /// Eq. 47 in the form that holds:
 ///   ^A xdd_ac = [I, -^A p_bc x; 0, I] ^A xdd_ab + diag(R, R) ^B xdd_bc
@@ -148,11 +225,15 @@ Vec6 composeTwist(const Pose& x_AB, const Vec6& V_AB, const Pose& x_BC, const Ve
 /// The print has w_b x R in the upper-left block, which drops half of the Coriolis
 /// acceleration 2 w_b x (R ^B v_bc); composeAccelerationAsPrinted evaluates the print so the
 /// verification suite can measure the difference.
-Vec6 composeAcceleration(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB, const Pose& x_BC,
-                         const Vec6& V_BC, const Vec6& A_BC);
+SpatialAcceleration composeAcceleration(const Pose& x_AB, const SpatialVelocity& V_AB,
+                                        const SpatialAcceleration& A_AB, const Pose& x_BC,
+                                        const SpatialVelocity& V_BC,
+                                        const SpatialAcceleration& A_BC);
 /// Eq. 47 exactly as printed (single Coriolis term). For verification only.
-Vec6 composeAccelerationAsPrinted(const Pose& x_AB, const Vec6& V_AB, const Vec6& A_AB,
-                                  const Pose& x_BC, const Vec6& V_BC, const Vec6& A_BC);
+SpatialAcceleration composeAccelerationAsPrinted(const Pose& x_AB, const SpatialVelocity& V_AB,
+                                                 const SpatialAcceleration& A_AB, const Pose& x_BC,
+                                                 const SpatialVelocity& V_BC,
+                                                 const SpatialAcceleration& A_BC);
 
 /// Full motion composition (Eq. 45-47): motion of {C} in {A} from that of {B} in {A} and of
 /// {C} in {B}.
@@ -167,10 +248,6 @@ inline Vec6 rotateSpatial(const Mat3& R_AB, const Vec6& v_B) {
   v_A.tail<3>().noalias() = R_AB * v_B.tail<3>();
   return v_A;
 }
-/// rotateSpatial with the rotation as a quaternion.
-inline Vec6 rotateSpatial(const Quat& q_AB, const Vec6& v_B) {
-  return rotateSpatial(Mat3(q_AB.toRotationMatrix()), v_B);
-}
 /// The inverse of rotateSpatial: diag(R_AB^T, R_AB^T) v.
 inline Vec6 unrotateSpatial(const Mat3& R_AB, const Vec6& v_A) {
   Vec6 v_B;
@@ -178,15 +255,12 @@ inline Vec6 unrotateSpatial(const Mat3& R_AB, const Vec6& v_A) {
   v_B.tail<3>().noalias() = R_AB.transpose() * v_A.tail<3>();
   return v_B;
 }
-/// unrotateSpatial with the rotation as a quaternion.
-inline Vec6 unrotateSpatial(const Quat& q_AB, const Vec6& v_A) {
-  return unrotateSpatial(Mat3(q_AB.toRotationMatrix()), v_A);
-}
 
-/// T M T^T v with T = diag(R_AB, R_AB): a 6 x 6 operator given in {B} components (M_B)
-/// applied to a twist, wrench or acceleration v in {A} components (Eq. 48-49 on both sides),
-/// written to w_A (6, {A}). An output argument (docs/performance.md).
-inline void applyRotatedOperator(const Mat3& R_AB, const Mat6& M_B, const Vec6& v_A, Vec6& w_A) {
+namespace detail {
+/// applyRotatedOperator with the result written into w_A. Not API: the reduced model's fast path
+/// uses it where the result is read right after (docs/performance.md, "Store forwarding").
+inline void applyRotatedOperatorInto(const Mat3& R_AB, const Mat6& M_B, const Vec6& v_A,
+                                     Vec6& w_A) {
   Vec6 v_B, w_B;
   v_B.head<3>().noalias() = R_AB.transpose() * v_A.head<3>();
   v_B.tail<3>().noalias() = R_AB.transpose() * v_A.tail<3>();
@@ -194,32 +268,35 @@ inline void applyRotatedOperator(const Mat3& R_AB, const Mat6& M_B, const Vec6& 
   w_A.head<3>().noalias() = R_AB * w_B.head<3>();
   w_A.tail<3>().noalias() = R_AB * w_B.tail<3>();
 }
+}  // namespace detail
+
+/// T M T^T v with T = diag(R_AB, R_AB): a 6 x 6 operator given in {B} components (M_B)
+/// applied to a twist, wrench or acceleration v_A in {A} components (Eq. 48-49 on both sides);
+/// the result is in {A} components (6).
+inline Vec6 applyRotatedOperator(const Mat3& R_AB, const Mat6& M_B, const Vec6& v_A) {
+  Vec6 w_A;
+  detail::applyRotatedOperatorInto(R_AB, M_B, v_A, w_A);
+  return w_A;
+}
 
 /// Eq. 50, special Case II ({C} fixed in {B}): ^A xd_ac = [I, -p_bc x; 0, I] ^A xd_ab,
 /// p_bc = ^A p_bc (3, {A} components).
-inline Vec6 shiftTwist(const Vec3& p_bc, const Vec6& V_AB) {
-  Vec6 V_AC;
-  V_AC.head<3>() = V_AB.head<3>() + V_AB.tail<3>().cross(p_bc);
-  V_AC.tail<3>() = V_AB.tail<3>();
-  return V_AC;
+inline SpatialVelocity shiftTwist(const Vec3& p_bc, const SpatialVelocity& V_AB) {
+  return SpatialVelocity(V_AB.linear() + V_AB.angular().cross(p_bc), V_AB.angular());
 }
 /// Eq. 51, special Case II: ^A xdd_ac = [I, -p_bc x; 0, I] ^A xdd_ab
 ///                                      + [0, -(w_b x p_bc) x; 0, 0] ^A xd_ab.
-inline Vec6 shiftAcceleration(const Vec3& p_bc, const Vec6& V_AB, const Vec6& A_AB) {
-  const Vec3 w_b = V_AB.tail<3>();
-  Vec6 A_AC;
-  A_AC.head<3>() = A_AB.head<3>() + A_AB.tail<3>().cross(p_bc) + w_b.cross(w_b.cross(p_bc));
-  A_AC.tail<3>() = A_AB.tail<3>();
-  return A_AC;
+inline SpatialAcceleration shiftAcceleration(const Vec3& p_bc, const SpatialVelocity& V_AB,
+                                             const SpatialAcceleration& A_AB) {
+  const Vec3 w_b = V_AB.angular();
+  return SpatialAcceleration(
+      A_AB.linear() + A_AB.angular().cross(p_bc) + w_b.cross(w_b.cross(p_bc)), A_AB.angular());
 }
 
 /// Wrench shift: a wrench [f; tau] about point c becomes [f; tau + (c - o) x f] about point o;
 /// r_oc = c - o (3).  This is the block [I, 0; r_oc x, I] of Eq. 6 (transposed), 11 and 20.
-inline Vec6 shiftWrench(const Vec3& r_oc, const Vec6& h_c) {
-  Vec6 h_o;
-  h_o.head<3>() = h_c.head<3>();
-  h_o.tail<3>() = h_c.tail<3>() + r_oc.cross(h_c.head<3>());
-  return h_o;
+inline SpatialForce shiftWrench(const Vec3& r_oc, const SpatialForce& h_c) {
+  return SpatialForce(h_c.linear(), h_c.angular() + r_oc.cross(h_c.linear()));
 }
 
 }  // namespace coop

@@ -301,7 +301,7 @@ class ClosedLoop {
   struct Noise;
   std::unique_ptr<Noise> noise_sources_;
   Vec6 held_disturbance_ = Vec6::Zero();
-  Mat3 R_WC_;
+  RigidTransform X_WC_;  ///< the constraint frame {C}
   double t0_, dt_, t_ = 0.0;
   long k_ = 0, steps_ = 0;
   ObjectState state_;
