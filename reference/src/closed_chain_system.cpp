@@ -96,8 +96,10 @@ class PlantLoads : public SimTK::Force::Custom::Implementation {
 
 // ---------------------------------------------------------------------------------------
 
-ClosedChainSystem::ClosedChainSystem(const CooperativeModel& model)
+ClosedChainSystem::ClosedChainSystem(const CooperativeModel& model,
+                                     ReferenceGraspJoints grasp_joints)
     : model_(makeCooperativeModel(model.object, model.arms, model.gravity)),
+      grasp_joints_(grasp_joints),
       matter_(system_),
       forces_(system_) {
   const ObjectParameters& obj = model_.object;
@@ -111,17 +113,32 @@ ClosedChainSystem::ClosedChainSystem(const CooperativeModel& model)
                                        SimTK::Transform());
   const int n = model_.numArms();
   end_effectors_.reserve(n);
+  free_end_effectors_.reserve(n);
   welds_.reserve(n);
+  welded_arms_.reserve(n);
+  weld_of_arm_.reserve(n);
   X_O_Xi_.reserve(n);
   for (int i = 0; i < n; ++i) {
     const ArmParameters& arm = model_.arms[i];
     const SimTK::Body::Rigid ee_body(
         SimTK::MassProperties(arm.mass, SimTK::Vec3(0), SimTK::Inertia(toSimTK(arm.inertia))));
-    end_effectors_.emplace_back(matter_.Ground(), SimTK::Transform(), ee_body, SimTK::Transform());
     X_O_Xi_.push_back(toTransform(arm.grasp));
-    // Body 1: the EE body at its own frame {X_i}; body 2: the object at ^O x_i (Eq. 8). The
-    // weld's point force acts at the frame origin on body 2, i.e. the grasp point.
-    welds_.emplace_back(end_effectors_.back(), SimTK::Transform(), object_, X_O_Xi_.back());
+    if (grasp_joints_ == ReferenceGraspJoints::Constraints || i == 0) {
+      free_end_effectors_.emplace_back(matter_.Ground(), SimTK::Transform(), ee_body,
+                                       SimTK::Transform());
+      end_effectors_.push_back(free_end_effectors_.back());
+      weld_of_arm_.push_back(static_cast<int>(welds_.size()));
+      welded_arms_.push_back(i);
+      // Body 1: the EE body at its own frame {X_i}; body 2: the object at ^O x_i (Eq. 8). The
+      // weld's point force acts at the frame origin on body 2, i.e. the grasp point.
+      welds_.emplace_back(free_end_effectors_.back(), SimTK::Transform(), object_, X_O_Xi_.back());
+    } else {
+      // Eq. 8 as a joint: the EE frame {X_i} (mobilizer frame M, the identity on the EE body)
+      // is the object's frame ^O x_i (frame F on the object), with no coordinates of its own.
+      end_effectors_.push_back(
+          SimTK::MobilizedBody::Weld(object_, X_O_Xi_.back(), ee_body, SimTK::Transform()));
+      weld_of_arm_.push_back(-1);
+    }
   }
   SimTK::Force::Custom(forces_, new PlantLoads(*this));
   inputs_.scratch = CooperativeInput(n);
@@ -139,15 +156,15 @@ void ClosedChainSystem::placeBodies(SimTK::State& s, const ObjectState& object) 
   object_.setU(s,
                SimTK::Vec6(w.x(), w.y(), w.z(), object.twist[0], object.twist[1], object.twist[2]));
   const Mat3 R_WO = q_o.toRotationMatrix();
-  for (int i = 0; i < model_.numArms(); ++i) {
-    const ArmParameters& arm = model_.arms[i];
+  for (std::size_t k = 0; k < welded_arms_.size(); ++k) {  // a Weld mobilizer has no q, u
+    const ArmParameters& arm = model_.arms[welded_arms_[k]];
     const Vec3 r = R_WO * arm.grasp.p;                               // grasp point from the COM
     const Vec3 p_i = object.pose.p + r;                              // Eq. 8
     const Quat q_i = (q_o * arm.grasp.q.normalized()).normalized();  // Eq. 8
     const Vec3 v_i = object.twist.head<3>() + w.cross(r);            // Eq. 9
-    end_effectors_[i].setQ(
+    free_end_effectors_[k].setQ(
         s, SimTK::Vec7(q_i.w(), q_i.x(), q_i.y(), q_i.z(), p_i.x(), p_i.y(), p_i.z()));
-    end_effectors_[i].setU(s, SimTK::Vec6(w.x(), w.y(), w.z(), v_i.x(), v_i.y(), v_i.z()));
+    free_end_effectors_[k].setU(s, SimTK::Vec6(w.x(), w.y(), w.z(), v_i.x(), v_i.y(), v_i.z()));
   }
 }
 
@@ -239,19 +256,29 @@ void ClosedChainSystem::readEvaluation(const SimTK::State& s, ReferenceEvaluatio
   const CooperativeInput& input = inputsAt(s);
   const SimTK::MobilizedBodyIndex object_index = object_.getMobilizedBodyIndex();
   for (int i = 0; i < n; ++i) {
-    const SimTK::Constraint::Weld& weld = welds_[i];
-    // Constraint forces are in Ground, applied at each body origin, with the sign opposite to
-    // applied forces: negate them to get what acts on each body.
-    const SimTK::Vector_<SimTK::SpatialVec> forces = weld.getConstrainedBodyForcesAsVector(s);
-    for (SimTK::ConstrainedBodyIndex cb(0); cb < weld.getNumConstrainedBodies(); ++cb) {
-      const Vec6 on_body = -fromSpatialVec(forces[cb]);
-      if (weld.getMobilizedBodyFromConstrainedBody(cb).getMobilizedBodyIndex() == object_index) {
-        // About the COM -> about the grasp point: r = COM - grasp point = -R_WO ^O p_oi.
-        const Vec3 r_grasp_to_com = -toEigen(X_WO.R() * X_O_Xi_[i].p());
-        out.grasp_wrenches[i] = shiftWrench(r_grasp_to_com, on_body);
-      } else {
-        out.end_effector_reactions[i] = on_body;  // already about the EE origin
+    if (weld_of_arm_[i] >= 0) {
+      const SimTK::Constraint::Weld& weld = welds_[weld_of_arm_[i]];
+      // Constraint forces are in Ground, applied at each body origin, with the sign opposite
+      // to applied forces: negate them to get what acts on each body.
+      const SimTK::Vector_<SimTK::SpatialVec> forces = weld.getConstrainedBodyForcesAsVector(s);
+      for (SimTK::ConstrainedBodyIndex cb(0); cb < weld.getNumConstrainedBodies(); ++cb) {
+        const Vec6 on_body = -fromSpatialVec(forces[cb]);
+        if (weld.getMobilizedBodyFromConstrainedBody(cb).getMobilizedBodyIndex() == object_index) {
+          // About the COM -> about the grasp point: r = COM - grasp point = -R_WO ^O p_oi.
+          const Vec3 r_grasp_to_com = -toEigen(X_WO.R() * X_O_Xi_[i].p());
+          out.grasp_wrenches[i] = shiftWrench(r_grasp_to_com, on_body);
+        } else {
+          out.end_effector_reactions[i] = on_body;  // already about the EE origin
+        }
       }
+    } else {
+      // A Weld mobilizer's reactions (Simbody: Jain's F = P+ A+ + z+ across the joint), in
+      // Ground and with the sign of applied forces. On the parent at F = ^O x_i: what EE i
+      // exerts on the object about the grasp point, h_i. On the EE body at M = {X_i}: what the
+      // object exerts on EE i about its origin. F and M coincide (X_FM = identity).
+      const SimTK::MobilizedBody& ee = end_effectors_[i];
+      out.grasp_wrenches[i] = fromSpatialVec(ee.findMobilizerReactionOnParentAtFInGround(s));
+      out.end_effector_reactions[i] = fromSpatialVec(ee.findMobilizerReactionOnBodyAtMInGround(s));
     }
     out.impedance_wrenches[i] = impedanceWrench(i, s, input);
     out.end_effector_accelerations[i] = fromSpatialVec(end_effectors_[i].getBodyAcceleration(s));

@@ -56,11 +56,12 @@ struct InputSource {
 /// holds a pointer to it).
 class ClosedChainSystem {
  public:
-  explicit ClosedChainSystem(const CooperativeModel& model);
+  ClosedChainSystem(const CooperativeModel& model, ReferenceGraspJoints grasp_joints);
   ClosedChainSystem(const ClosedChainSystem&) = delete;
   ClosedChainSystem& operator=(const ClosedChainSystem&) = delete;
 
   const CooperativeModel& model() const { return model_; }
+  ReferenceGraspJoints graspJoints() const { return grasp_joints_; }
   const SimTK::MultibodySystem& system() const { return system_; }
   SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& matter() const { return matter_; }
@@ -71,9 +72,9 @@ class ClosedChainSystem {
   void setInputFunction(InputFunction function) { inputs_.function = std::move(function); }
   bool hasInputs() const { return inputs_.fixed != nullptr || bool(inputs_.function); }
 
-  /// Sets q and u: the object at `object` (quaternion as given, normalized), each EE body on
-  /// its weld by Eq. 8-9 (p_i = p_o + R_WO ^O p_oi, q_i = q_o (x) ^O q_i, v_i = v_o + w x r_i,
-  /// w_i = w_o). Validates the state.
+  /// Sets q and u: the object at `object` (quaternion as given, normalized), each Free EE body
+  /// on its weld by Eq. 8-9 (p_i = p_o + R_WO ^O p_oi, q_i = q_o (x) ^O q_i, v_i = v_o + w x
+  /// r_i, w_i = w_o); a Weld-mobilized EE body has no q or u of its own. Validates the state.
   void placeBodies(SimTK::State& s, const ObjectState& object) const;
   /// The object's pose (Free q: quaternion [w, x, y, z], normalized, then position) and COM
   /// twist (Free u: [w; v] in ground) from the state variables.
@@ -90,7 +91,9 @@ class ClosedChainSystem {
 
   /// Reads the results from `s` (realized to Acceleration).
   void readEvaluation(const SimTK::State& s, ReferenceEvaluation& out) const;
+  /// Over the Constraint::Weld welds only (a Weld mobilizer has no error).
   ReferenceConstraintErrors constraintErrors(const SimTK::State& s) const;
+  /// Sum over the Constraint::Weld welds only (a Weld mobilizer does no work by construction).
   double weldPower(const SimTK::State& s) const;
   /// Kinetic + gravity + spring potentials (see ReferenceSimulator::getTotalEnergy).
   double totalEnergy(const SimTK::State& s) const;
@@ -100,12 +103,19 @@ class ClosedChainSystem {
 
  private:
   CooperativeModel model_;
+  ReferenceGraspJoints grasp_joints_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;
   SimTK::GeneralForceSubsystem forces_;
   SimTK::MobilizedBody::Free object_;
-  std::vector<SimTK::MobilizedBody::Free> end_effectors_;
+  /// EE body i (a Free body or a Weld child of the object), one per arm.
+  std::vector<SimTK::MobilizedBody> end_effectors_;
+  /// The EE bodies on Free mobilizers and their Constraint::Weld welds, arm welded_arms_[k].
+  std::vector<SimTK::MobilizedBody::Free> free_end_effectors_;
   std::vector<SimTK::Constraint::Weld> welds_;
+  std::vector<int> welded_arms_;
+  /// weld_of_arm_[i]: index into welds_ of arm i's Constraint::Weld, -1 for a Weld mobilizer.
+  std::vector<int> weld_of_arm_;
   std::vector<SimTK::Transform> X_O_Xi_;  ///< grasp poses ^O x_i
   InputSource inputs_;
   SimTK::State default_state_;

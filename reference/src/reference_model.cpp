@@ -10,13 +10,18 @@ ReferenceSetupError::ReferenceSetupError(const std::string& key, const std::stri
     : std::invalid_argument(key + ": " + reason), key_(key), reason_(reason) {}
 
 struct ReferenceModel::Impl {
-  explicit Impl(const CooperativeModel& model) : plant(model), state(plant.defaultState()) {}
+  Impl(const CooperativeModel& model, ReferenceGraspJoints grasp_joints)
+      : plant(model, grasp_joints), state(plant.defaultState()) {}
   ClosedChainSystem plant;
   SimTK::State state;
 };
 
-ReferenceModel::ReferenceModel(const CooperativeModel& model)
-    : impl_(std::make_unique<Impl>(model)) {}
+const char* graspJointsName(ReferenceGraspJoints joints) {
+  return joints == ReferenceGraspJoints::Mobilizers ? "mobilizers" : "constraints";
+}
+
+ReferenceModel::ReferenceModel(const CooperativeModel& model, ReferenceGraspJoints grasp_joints)
+    : impl_(std::make_unique<Impl>(model, grasp_joints)) {}
 ReferenceModel::~ReferenceModel() = default;
 ReferenceModel::ReferenceModel(ReferenceModel&&) noexcept = default;
 ReferenceModel& ReferenceModel::operator=(ReferenceModel&&) noexcept = default;

@@ -70,7 +70,7 @@ const char* integratorName(ReferenceIntegrator integrator) {
 
 struct ReferenceSimulator::Impl {
   Impl(const CooperativeModel& model, const ReferenceIntegratorOptions& o)
-      : plant(model),
+      : plant(model, o.grasp_joints),
         integrator_owner(makeIntegrator(o.integrator, plant.system())),
         integrator(*integrator_owner),
         options(o) {

@@ -33,6 +33,7 @@ class ReferencePlant final : public Plant {
     r.constraint_tolerance = o.constraint_tolerance;
     r.integrator = o.integrator;
     r.project_every_step = o.project_every_step;
+    r.grasp_joints = o.grasp_joints;
     return r;
   }
   ReferenceSimulator simulator_;

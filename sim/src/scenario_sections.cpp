@@ -246,7 +246,7 @@ void readSimulation(const YamlValue& v, SimulationParameters& p, AcceptanceParam
   }
   const YamlValue reference = v.at("reference");
   reference.refuseUnknownKeys(
-      {"accuracy", "constraint_tolerance", "integrator", "project_every_step"});
+      {"accuracy", "constraint_tolerance", "integrator", "project_every_step", "grasp_joints"});
   // Simbody asserts (aborts) on a constraint tolerance above 1 and cannot reach an accuracy
   // below double precision: refused here, naming the key.
   p.reference.accuracy = io::readScalarWithin(reference.at("accuracy"), 1e-14, 0.5);
@@ -262,6 +262,12 @@ void readSimulation(const YamlValue& v, SimulationParameters& p, AcceptanceParam
   }
   p.reference.project_every_step = io::readOptional(reference, "project_every_step",
                                                     p.reference.project_every_step, io::readBool);
+  if (reference.has("grasp_joints")) {
+    using RG = ReferenceGraspJoints;
+    p.reference.grasp_joints = io::readEnum<RG>(
+        reference.at("grasp_joints"), {{graspJointsName(RG::Constraints), RG::Constraints},
+                                       {graspJointsName(RG::Mobilizers), RG::Mobilizers}});
+  }
   a = readAcceptance(v.at("acceptance"));
 }
 

@@ -8,7 +8,10 @@
 //    its origin, rotational inertia J_i in {X_i}), NOT under gravity, each on its own Free
 //    mobilizer;
 //  - one Constraint::Weld per arm between the EE body (identity frame) and the object at the
-//    grasp pose ^O x_i (Eq. 8), so the system is a set of closed chains through ground.
+//    grasp pose ^O x_i (Eq. 8), so the system is a set of closed chains through ground
+//    (ReferenceGraspJoints::Constraints, the default); or, with
+//    ReferenceGraspJoints::Mobilizers, that weld for arm 1 only and the EE bodies of arms
+//    2..N on Weld mobilizers, children of the object at ^O x_i (one closed chain left).
 // Forces (one Force::Custom):
 //  - on EE body i, the arm impedance law (Eq. 7, design §3), evaluated from the EE body's own
 //    pose and twist as Simbody integrates them:
@@ -49,6 +52,20 @@ class ReferenceSetupError : public std::invalid_argument {
   std::string key_, reason_;
 };
 
+/// How the EE bodies are joined to the object (scenario key simulation.reference.grasp_joints).
+///  - Constraints: every EE body on its own Free mobilizer, welded to the object by a
+///    Constraint::Weld: N closed chains. Every grasp wrench is a constraint force, and the weld
+///    errors and the weld power are checked for every arm.
+///  - Mobilizers: arm 1 as above (the plant stays a closed chain); the EE bodies of arms 2..N
+///    are MobilizedBody::Weld children of the object at ^O x_i, so their grasp wrenches are
+///    mobilizer reactions and they have no weld error or weld power. Same dynamics; the
+///    constrained forward dynamics costs about the square of the number of welds less
+///    (docs/reference-performance.md).
+enum class ReferenceGraspJoints { Constraints, Mobilizers };
+
+/// "constraints" / "mobilizers".
+const char* graspJointsName(ReferenceGraspJoints joints);
+
 /// Largest constraint violations over all welds (each a max-abs over the weld's 6 equations:
 /// 3 orientation rows, dimensionless ~ rad, then 3 position rows in m, or their derivatives).
 struct ReferenceConstraintErrors {
@@ -61,7 +78,8 @@ struct ReferenceConstraintErrors {
 struct ReferenceEvaluation {
   Vec6 acceleration = Vec6::Zero();  ///< object [a_COM; alpha] (world)
   /// h_i: wrench EE i exerts on the object through weld i, about the grasp point (world), from
-  /// Simbody's constraint forces.
+  /// Simbody's constraint forces (a Constraint::Weld) or its mobilizer reaction (a Weld
+  /// mobilizer, ReferenceGraspJoints::Mobilizers).
   std::vector<Vec6> grasp_wrenches;
   /// Weld i's wrench on EE body i, about the EE origin (world); -h_i for an assembled weld.
   std::vector<Vec6> end_effector_reactions;
@@ -69,19 +87,23 @@ struct ReferenceEvaluation {
   std::vector<Vec6> impedance_wrenches;
   /// EE body accelerations [a of the EE origin; alpha] (world), from Simbody.
   std::vector<Vec6> end_effector_accelerations;
-  ReferenceConstraintErrors constraint_errors;  ///< weld errors, position and velocity apart
+  /// Errors of the Constraint::Weld welds (position and velocity apart); a Weld mobilizer
+  /// has none.
+  ReferenceConstraintErrors constraint_errors;
   /// max(position, velocity) constraint error: the quantity the integrator projects.
   double constraint_error = 0.0;
-  /// Total power of the weld constraint forces (sum over welds); zero for non-working
-  /// constraints up to the velocity constraint error.
+  /// Total power of the weld constraint forces (sum over the Constraint::Weld welds); zero for
+  /// non-working constraints up to the velocity constraint error.
   double weld_power = 0.0;
 };
 
 /// A reusable reference system for one-shot forward dynamics at arbitrary states.
 class ReferenceModel {
  public:
-  /// Builds the Simbody system for `model` (validated by makeCooperativeModel).
-  explicit ReferenceModel(const CooperativeModel& model);
+  /// Builds the Simbody system for `model` (validated by makeCooperativeModel) with the EE
+  /// bodies joined to the object by `grasp_joints`.
+  explicit ReferenceModel(const CooperativeModel& model,
+                          ReferenceGraspJoints grasp_joints = ReferenceGraspJoints::Constraints);
   ~ReferenceModel();
   /// Moves the Simbody system (the source is left empty).
   ReferenceModel(ReferenceModel&&) noexcept;

@@ -33,6 +33,9 @@ struct ReferenceIntegratorOptions {
   /// error exceeds constraint_tolerance (the error stays within it either way).
   bool project_every_step = true;
   bool use_infinity_norm = true;  ///< max-abs norms for the error and constraint tests
+  /// The system's topology rather than an integrator setting, carried here with the other
+  /// simulation.reference keys: how the EE bodies are joined to the object.
+  ReferenceGraspJoints grasp_joints = ReferenceGraspJoints::Constraints;
 };
 
 /// Integrator counters since initialize().
@@ -51,9 +54,9 @@ struct ReferenceIntegratorStatistics {
 /// (a zero-order-held controller output) without spoiling the error control.
 class ReferenceSimulator {
  public:
-  /// Builds the Simbody closed chain for `model` (object, N EE bodies, N welds, the impedance
-  /// forces of Eq. 7) and its integrator. Throws ReferenceSetupError for a non-physical inertia
-  /// or an invalid option.
+  /// Builds the Simbody closed chain for `model` (object, N EE bodies, N welds as
+  /// options.grasp_joints says, the impedance forces of Eq. 7) and its integrator. Throws
+  /// ReferenceSetupError for a non-physical inertia or an invalid option.
   /// @pre `model` was validated by makeCooperativeModel.
   ReferenceSimulator(const CooperativeModel& model,
                      const ReferenceIntegratorOptions& options = ReferenceIntegratorOptions());

@@ -120,6 +120,8 @@ struct ReferencePlantOptions {
   double constraint_tolerance = 1e-12;  ///< Simbody setConstraintTolerance (projection target)
   ReferenceIntegrator integrator = ReferenceIntegrator::RungeKuttaMerson;  ///< Simbody integrator
   bool project_every_step = true;  ///< false: project only when the weld error needs it
+  /// mobilizers: arms 2..N on Weld mobilizers, arm 1 welded by a constraint (ReferenceGraspJoints)
+  ReferenceGraspJoints grasp_joints = ReferenceGraspJoints::Constraints;
 };
 
 /// A plant of the given kind.
