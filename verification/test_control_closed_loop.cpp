@@ -33,10 +33,11 @@ struct Recorded {
 };
 
 Recorded run(PlantKind kind, double duration, bool noise, std::uint64_t seed = 1,
-             const ReducedPlantOptions* reduced = nullptr) {
+             const ReducedPlantOptions* reduced = nullptr,
+             const ReferencePlantOptions* reference = nullptr) {
   const ClosedLoopScenario& s = paperScenario();
-  auto plant =
-      makePlant(kind, s.model, reduced ? *reduced : s.simulation.reduced, s.simulation.reference);
+  auto plant = makePlant(kind, s.model, reduced ? *reduced : s.simulation.reduced,
+                         reference ? *reference : s.simulation.reference);
   Recorded r;
   RunOptions o;
   o.duration = duration;
@@ -146,6 +147,42 @@ TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control]
   INFO("with noise: max tool position difference " << dpn << " m");
   CHECK(dpn < 1e-6);
   CHECK((an.steps.back().tool_position - a.steps[1000].tool_position).norm() > 1e-4);
+}
+
+TEST_CASE("Closed loop, reference plant: grasp_joints mobilizers and constraints agree over 1 s",
+          "[control][sim][reference][grasp_joints]") {
+  // The paper's loop (noise off) on the reference plant with every arm welded by a
+  // Constraint::Weld, and with arms 2 and 3 Weld-mobilized (the fixture's setting).
+  ReferencePlantOptions constraints = paperScenario().simulation.reference;
+  ReferencePlantOptions mobilizers = constraints;
+  constraints.grasp_joints = ReferenceGraspJoints::Constraints;
+  mobilizers.grasp_joints = ReferenceGraspJoints::Mobilizers;
+  const Recorded a = run(PlantKind::Reference, 1.0, false, 1, nullptr, &constraints);
+  const Recorded b = run(PlantKind::Reference, 1.0, false, 1, nullptr, &mobilizers);
+  REQUIRE(a.result.complete);
+  REQUIRE(b.result.complete);
+  REQUIRE(a.steps.size() == b.steps.size());
+  double dp = 0.0, df = 0.0;
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
+    df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
+  }
+  REQUIRE(a.result.samples.size() == b.result.samples.size());
+  double dh = 0.0;
+  for (std::size_t row = 0; row < a.result.samples.size(); ++row)
+    for (int i = 0; i < a.result.num_arms; ++i)
+      dh = std::max(
+          dh, (a.result.arm(row, i).wrench - b.result.arm(row, i).wrench).cwiseAbs().maxCoeff());
+  WARN("grasp_joints, 1 s: max tool position difference "
+       << dp << " m, max h_e difference " << df << " N, max h_i difference " << dh << " N");
+  // Measured 2026-12-17: 2.7e-15 m, 1.5e-13 N, 1.4e-12 N (rounding: both take the same
+  // steps); the tolerances leave about 1000x.
+  CHECK(dp < 1e-12);
+  CHECK(df < 1e-10);
+  CHECK(dh < 1e-9);
+  // Arm 1's weld is still a constraint and still held.
+  CHECK(b.result.metrics.max_constraint_error < 1e-9);
+  CHECK(b.result.metrics.max_constraint_error > 0.0);
 }
 
 TEST_CASE("Reduced plant: every stepper agrees with a 1000x tighter Dormand-Prince run",

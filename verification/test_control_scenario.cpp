@@ -62,6 +62,7 @@ TEST_CASE("Closed-loop sections of the paper's scenario", "[control][scenario]")
   CHECK(s.simulation.reduced.relative_tolerance == 1e-10);
   CHECK(s.simulation.reference.integrator == ReferenceIntegrator::RungeKutta3);
   CHECK_FALSE(s.simulation.reference.project_every_step);
+  CHECK(s.simulation.reference.grasp_joints == ReferenceGraspJoints::Mobilizers);
   // The tool starts on the surface at (0, 2, 0) (design §7).
   const Pose tool = composePose(s.simulation.initial_state.pose, s.model.object.tool);
   CHECK((tool.p - Vec3(0, 2, 0)).norm() < 1e-12);
@@ -96,13 +97,25 @@ TEST_CASE("Bad closed-loop sections are refused naming the key", "[control][scen
   CHECK(refused(variant("stepper: shu_osher32", "stepper: rk4"), "simulation.reduced.stepper"));
   CHECK(refused(variant("integrator: runge_kutta_3", "integrator: cpodes"),
                 "simulation.reference.integrator"));
-  CHECK(refused(variant("  project_every_step: false}", "  project_every_step: sometimes}"),
+  CHECK(refused(variant("  project_every_step: false,", "  project_every_step: sometimes,"),
                 "simulation.reference.project_every_step"));
-  // Without the keys: Runge-Kutta-Merson, projecting every step.
+  CHECK(refused(variant("grasp_joints: mobilizers}", "grasp_joints: tree}"),
+                "simulation.reference.grasp_joints: unknown choice 'tree'"));
+  CHECK(refused(variant("grasp_joints: mobilizers}", "grasp_joints: [mobilizers]}"),
+                "simulation.reference.grasp_joints"));
+  CHECK(refused(variant("grasp_joints: mobilizers}", "grasp_joint: mobilizers}"),
+                "simulation.reference"));
+  CHECK(loadClosedLoopScenario(variant("grasp_joints: mobilizers}", "grasp_joints: constraints}"))
+            .simulation.reference.grasp_joints == ReferenceGraspJoints::Constraints);
+  // Without the keys: Runge-Kutta-Merson, projecting every step, every arm welded by a
+  // constraint.
   const ClosedLoopScenario merson = loadClosedLoopScenario(
-      variant(", integrator: runge_kutta_3,\n              project_every_step: false", ""));
+      variant(", integrator: runge_kutta_3,\n              project_every_step: false, "
+              "grasp_joints: mobilizers",
+              ""));
   CHECK(merson.simulation.reference.integrator == ReferenceIntegrator::RungeKuttaMerson);
   CHECK(merson.simulation.reference.project_every_step);
+  CHECK(merson.simulation.reference.grasp_joints == ReferenceGraspJoints::Constraints);
   // Without the key: Dormand-Prince.
   CHECK(
       loadClosedLoopScenario(variant(", stepper: shu_osher32}", "}")).simulation.reduced.stepper ==

@@ -332,6 +332,32 @@ TEST_CASE("hostile: what the reference plant refuses is bad input (exit 2, one l
   CHECK(reduced.exit_code == 0);
 }
 
+TEST_CASE("hostile: a bad simulation.reference.grasp_joints is bad input (exit 2, one line)",
+          "[io][cli][hostile]") {
+  ScratchDirectory scratch;
+  std::string text = slurp(paperScenarioPath());
+  const std::string from = "grasp_joints: mobilizers}";
+  REQUIRE(text.find(from) != std::string::npos);
+  const std::string s = scratch.writeText(
+      "joints.yaml", text.replace(text.find(from), from.size(), "grasp_joints: tree}"));
+  const std::string out = scratch.path() + "/out";
+  // Read with the scenario, so refused for either plant and by every command that reads it.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"simulate", s, "--plant", "reference", "--out", out},
+        std::vector<std::string>{"simulate", s, "--out", out},
+        std::vector<std::string>{"golden", "record", s, "--dir", out, "--duration", "0.01"}}) {
+    const CommandResult run = runCoop(args);
+    INFO(args[0] << " " << run.err);
+    CHECK(run.exit_code == 2);
+    CHECK(run.out.empty());
+    CHECK(countLines(run.err) == 1);
+    CHECK_THAT(run.err, Catch::Matchers::Contains(
+                            s + ": simulation.reference.grasp_joints: unknown choice 'tree' "
+                                "(expected one of 'constraints', 'mobilizers')"));
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
 TEST_CASE("hostile: input files are regular, bounded and hold one YAML document", "[io][hostile]") {
   ScratchDirectory scratch;
   SECTION("a device") {
@@ -427,8 +453,18 @@ TEST_CASE("hostile: no hang and no silent non-finite result", "[io][cli][hostile
   }
   SECTION("an object inertia of 1e-300 on the reference plant: stopped within seconds, exit 1") {
     // (Simbody's steps shrink towards 1e-307 s: without the step budget of ReferenceSimulator
-    // these 0.01 s did not finish within 60 s.)
-    const std::string s = variant("tiny_inertia.yaml", "inertia: 8.0 ", "inertia: 1.0e-300 ");
+    // these 0.01 s did not finish within 60 s.) With every arm welded by a constraint: with
+    // grasp_joints: mobilizers (the fixture's) arms 2 and 3 are rigid parts of the object's
+    // body, which is then well conditioned and runs (0.5 s: 1e-9 from the reduced plant).
+    std::string text = slurp(paperScenarioPath());
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"inertia: 8.0 ", "inertia: 1.0e-300 "},
+          {"grasp_joints: mobilizers}", "grasp_joints: constraints}"}}) {
+      const auto at = text.find(from);
+      REQUIRE(at != std::string::npos);
+      text.replace(at, from.size(), to);
+    }
+    const std::string s = scratch.writeText("tiny_inertia.yaml", text);
     const std::string out = scratch.path() + "/out_reference";
     const auto start = std::chrono::steady_clock::now();
     const CommandResult run = runCoop(

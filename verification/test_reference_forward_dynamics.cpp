@@ -150,6 +150,72 @@ TEST_CASE("reference forward dynamics equals the reduced model at random states"
   CHECK(acc_cons_err.value <= 1e-9);
 }
 
+TEST_CASE("grasp_joints: mobilizers gives the dynamics of the all-constraint closed chain",
+          "[reference][forward][grasp_joints]") {
+  // The same model and state, every EE welded by a Constraint::Weld vs arm 1 welded and arms
+  // 2..N Weld-mobilized: object acceleration, every grasp wrench h_i (constraint force vs
+  // mobilizer reaction), EE accelerations and EE reactions agree, and both equal the reduced
+  // model (Eq. 13, Eq. 38).
+  Rng rng(20261217);
+  double acc = 0.0, wrench = 0.0, ee_acc = 0.0, reaction = 0.0, acc_reduced = 0.0,
+         wrench_reduced = 0.0, reaction_sum = 0.0, mobilizer_power = 0.0;
+  long samples = 0;
+  for (const int n : {2, 3, 4}) {
+    for (int m = 0; m < 3; ++m) {
+      const CooperativeModel model = randomPhysicalModel(rng, n, true);
+      ReferenceModel constraints(model, ReferenceGraspJoints::Constraints);
+      ReferenceModel mobilizers(model, ReferenceGraspJoints::Mobilizers);
+      CooperativeData data(model);
+      ReferenceEvaluation a, b;
+      for (int k = 0; k < 4; ++k) {
+        const ObjectState state = randomState(rng);
+        const CooperativeInput input = randomInput(rng, state, n);
+        constraints.evaluate(state, input, a);
+        mobilizers.evaluate(state, input, b);
+        const Vec6 acc_model = forwardDynamics(model, data, state, input);
+        ++samples;
+        acc = std::max(acc, (b.acceleration - a.acceleration).norm() / a.acceleration.norm());
+        const VecX h_a = stack(a.grasp_wrenches), h_b = stack(b.grasp_wrenches);
+        wrench = std::max(wrench, (h_b - h_a).norm() / h_a.norm());
+        const VecX ea_a = stack(a.end_effector_accelerations);
+        ee_acc =
+            std::max(ee_acc, (stack(b.end_effector_accelerations) - ea_a).norm() / ea_a.norm());
+        const VecX r_a = stack(a.end_effector_reactions);
+        reaction = std::max(reaction, (stack(b.end_effector_reactions) - r_a).norm() / r_a.norm());
+        reaction_sum =
+            std::max(reaction_sum, (stack(b.end_effector_reactions) + h_b).norm() / h_b.norm());
+        acc_reduced = std::max(acc_reduced, (b.acceleration - acc_model).norm() / acc_model.norm());
+        std::vector<Vec6> h_model(n);
+        for (int i = 0; i < n; ++i) h_model[i] = data.arms[i].grasp_wrench;
+        wrench_reduced = std::max(wrench_reduced, (h_b - stack(h_model)).norm() / h_b.norm());
+        // Arm 1's weld is still a constraint: its errors are read and it does no work.
+        mobilizer_power = std::max(mobilizer_power, std::abs(b.weld_power));
+        CHECK(b.constraint_errors.position <= 1e-12);
+        CHECK(b.constraint_errors.velocity <= 1e-12);
+      }
+    }
+  }
+  std::cout << "[grasp_joints mobilizers vs constraints, " << samples
+            << " random states, N 2..4, anisotropic]\n"
+            << "  object acceleration  max rel diff " << acc << "\n"
+            << "  grasp wrenches       max rel diff " << wrench << "\n"
+            << "  EE accelerations     max rel diff " << ee_acc << "\n"
+            << "  EE reactions         max rel diff " << reaction << "\n"
+            << "  EE reaction + h_i    max rel      " << reaction_sum << "\n"
+            << "  vs reduced: acceleration " << acc_reduced << ", grasp wrenches " << wrench_reduced
+            << "\n"
+            << "  arm 1 weld power     max abs      " << mobilizer_power << "\n";
+  CHECK(samples == 36);
+  CHECK(acc <= 1e-9);
+  CHECK(wrench <= 1e-9);
+  CHECK(ee_acc <= 1e-9);
+  CHECK(reaction <= 1e-9);
+  CHECK(reaction_sum <= 1e-12);
+  CHECK(acc_reduced <= 1e-9);
+  CHECK(wrench_reduced <= 1e-9);
+  CHECK(mobilizer_power <= 1e-9);
+}
+
 TEST_CASE("evaluateReference equals a reused ReferenceModel", "[reference][forward]") {
   Rng rng(7);
   const CooperativeModel model = randomPhysicalModel(rng, 3, true);
