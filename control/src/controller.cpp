@@ -31,7 +31,7 @@ void validate(const ControllerParameters& p, int num_arms) {
 }
 
 ControllerOutput::ControllerOutput(int num_arms)
-    : arm_wrenches(num_arms, Vec6::Zero()),
+    : arm_wrenches(num_arms),
       arm_wrenches_stacked(VecX::Zero(6 * num_arms)),
       arm_desired(num_arms) {}
 
@@ -75,26 +75,25 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
 // Eq. 22 (object model, Eq. 5-6 with the J_e that holds). Force and torque formed as halves
 // and written once: a 6-wide read of halves just stored stalls (docs/performance.md, "store
 // forwarding").
-Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
-                           const Mat3& R_WO, const Vec6& object_acceleration, const Vec6& h_e) {
-  const Vec3 w = state.twist.tail<3>();
+SpatialForce objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
+                                   const Mat3& R_WO, const SpatialAcceleration& object_acceleration,
+                                   const SpatialForce& h_e) {
+  const Vec3 w = state.twist.angular();
   // J_o^W x = R_WO J_o R_WO^T x, applied to vectors
   const auto J_o_W = [&](const Vec3& x) -> Vec3 {
     return R_WO * (model.object.inertia * (R_WO.transpose() * x));
   };
-  const Vec3 f_e = h_e.head<3>();
+  const Vec3 f_e = h_e.linear();
   const Vec3 p_ot = R_WO * model.object.tool.p;
   // H_o xdd + h_g + J_e^T h_e (force), H_o xdd + C_o xd + J_e^T h_e (torque)
-  const Vec3 force = model.object.mass * (object_acceleration.head<3>() - model.gravity) + f_e;
+  const Vec3 force = model.object.mass * (object_acceleration.linear() - model.gravity) + f_e;
   const Vec3 torque =
-      J_o_W(object_acceleration.tail<3>()) + w.cross(J_o_W(w)) + h_e.tail<3>() + p_ot.cross(f_e);
-  Vec6 h_o;
-  h_o << force, torque;
-  return h_o;
+      J_o_W(object_acceleration.angular()) + w.cross(J_o_W(w)) + h_e.angular() + p_ot.cross(f_e);
+  return SpatialForce(force, torque);
 }
 
 const ControllerOutput& CentralizedController::step(double t, const ObjectState& measured,
-                                                    const Vec6& h_e_measured,
+                                                    const SpatialForce& h_e_measured,
                                                     const ToolReference& reference_C) {
   ControllerOutput& out = output_;
 

@@ -69,13 +69,4 @@ SpatialForce peelingToolWrench(const PeelingEnvironmentParameters& p, const Pose
   return PeelingEnvironment(p).toolWrench(tool_W.p, tool_twist_W.linear());
 }
 
-Motion motionInFrame(const RigidTransform& X_WC, const Motion& motion_W) {
-  Motion m_C;
-  m_C.pose.p = pointInFrame(X_WC, motion_W.pose.p);
-  m_C.pose.q = X_WC.quaternion().conjugate() * motion_W.pose.q;
-  m_C.twist = unrotateSpatial(X_WC.rotation(), motion_W.twist);                // Eq. 48 inverted
-  m_C.acceleration = unrotateSpatial(X_WC.rotation(), motion_W.acceleration);  // Eq. 49 inverted
-  return m_C;
-}
-
 }  // namespace coop::control

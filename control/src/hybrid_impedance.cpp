@@ -24,11 +24,12 @@ Vec6 toolPoseError(const Pose& tool_C, const Pose& reference_C) {
 }
 
 // Eq. 4 (sign of h_e as design §2/§5), per axis with the selection S.
-Vec6 hybridImpedanceAcceleration(const HybridImpedanceParameters& p, const Motion& tool_C,
-                                 const Vec6& h_e_C, const ToolReference& reference) {
+SpatialAcceleration hybridImpedanceAcceleration(const HybridImpedanceParameters& p,
+                                                const Motion& tool_C, const SpatialForce& h_e_C,
+                                                const ToolReference& reference) {
   const Vec6 e = toolPoseError(tool_C.pose, reference.pose);
   const Vec6 e_dot = tool_C.twist - reference.twist;
-  Vec6 target;
+  SpatialAcceleration target;
   for (int j = 0; j < 6; ++j) {
     const double spring_or_reference =
         p.force_axis[j] ? -reference.wrench[j]    // force axis: M x'' + D x' = h^d - h_e

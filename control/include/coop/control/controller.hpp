@@ -55,14 +55,14 @@ struct ControllerOutput {
 
   double t = 0.0;                                  ///< t_k
   Motion tool_C;                                   ///< measured tool motion in {C} (Eq. 25)
-  Vec6 tool_wrench_C = Vec6::Zero();               ///< measured h_e in {C}
+  SpatialForce tool_wrench_C;                      ///< measured h_e in {C}
   Vec6 tool_error_C = Vec6::Zero();                ///< [p - p^d; e(q, q^d)] of the tool in {C}
-  Vec6 tool_acceleration_target_C = Vec6::Zero();  ///< ^C xdd_t^t (Eq. 4)
-  Vec6 tool_acceleration_target = Vec6::Zero();    ///< xdd_t^t in {W}
-  Vec6 object_acceleration_target = Vec6::Zero();  ///< xdd_o^t (Eq. 26)
-  Vec6 object_wrench_target = Vec6::Zero();        ///< h_o^t (Eq. 22)
+  SpatialAcceleration tool_acceleration_target_C;  ///< ^C xdd_t^t (Eq. 4)
+  SpatialAcceleration tool_acceleration_target;    ///< xdd_t^t in {W}
+  SpatialAcceleration object_acceleration_target;  ///< xdd_o^t (Eq. 26)
+  SpatialForce object_wrench_target;               ///< h_o^t (Eq. 22)
   Motion object_target;                            ///< x_o^t, xd_o^t at t_k and xdd_o^t (Eq. 24)
-  std::vector<Vec6> arm_wrenches;                  ///< h_i^d (Eq. 23), about grasp point i
+  std::vector<SpatialForce> arm_wrenches;          ///< h_i^d (Eq. 23), about grasp point i
   VecX arm_wrenches_stacked;                       ///< the same, stacked (6N)
   std::vector<Motion> arm_desired;                 ///< x_i^d, xd_i^d, xdd_i^d (Eq. 24 via Eq. 8-10)
 };
@@ -84,8 +84,8 @@ class CentralizedController {
   /// at the COM), `h_e_measured` the sensed h_e (6, world, about the tool point), `reference_C`
   /// the tool's reference in {C}. Returns the output held until the next step. No heap
   /// allocation.
-  const ControllerOutput& step(double t, const ObjectState& measured, const Vec6& h_e_measured,
-                               const ToolReference& reference_C);
+  const ControllerOutput& step(double t, const ObjectState& measured,
+                               const SpatialForce& h_e_measured, const ToolReference& reference_C);
 
   /// The last step's output (a default one before the first step).
   const ControllerOutput& output() const { return output_; }
@@ -134,7 +134,8 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out);
 /// Eq. 22 on the object model: h_o^t = H_o xdd_o^t + C_o xd_o + h_g + J_e^T h_e (6, world,
 /// about the COM), for the object acceleration (6, world) and h_e (6, world, about the tool
 /// point). R_WO (3 x 3) is state.pose.q's rotation, formed once by the caller.
-Vec6 objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
-                           const Mat3& R_WO, const Vec6& object_acceleration, const Vec6& h_e);
+SpatialForce objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
+                                   const Mat3& R_WO, const SpatialAcceleration& object_acceleration,
+                                   const SpatialForce& h_e);
 
 }  // namespace coop::control

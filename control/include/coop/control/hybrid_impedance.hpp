@@ -32,9 +32,9 @@ void validate(const HybridImpedanceParameters& parameters);
 /// The tool's reference in {C}: x_t^d, xd_t^d, xdd_t^d (position axes) and h_t^d (force axes).
 struct ToolReference {
   Pose pose;                         ///< ^C x_t^d
-  Vec6 twist = Vec6::Zero();         ///< ^C xd_t^d
-  Vec6 acceleration = Vec6::Zero();  ///< ^C xdd_t^d
-  Vec6 wrench = Vec6::Zero();        ///< ^C h_t^d (wrench the tool shall exert, force axes)
+  SpatialVelocity twist;             ///< ^C xd_t^d
+  SpatialAcceleration acceleration;  ///< ^C xdd_t^d
+  SpatialForce wrench;               ///< ^C h_t^d (wrench the tool shall exert, force axes)
 };
 
 /// Tool pose error in {C}: [p - p^d; orientationError(q, q^d)] (6).
@@ -42,7 +42,8 @@ Vec6 toolPoseError(const Pose& tool_C, const Pose& reference_C);
 
 /// Eq. 4: target tool acceleration ^C xdd_t^t (6) from the measured tool pose and twist in {C}
 /// (`tool_C.acceleration` is not used), the measured h_e in {C} and the reference.
-Vec6 hybridImpedanceAcceleration(const HybridImpedanceParameters& parameters, const Motion& tool_C,
-                                 const Vec6& h_e_C, const ToolReference& reference);
+SpatialAcceleration hybridImpedanceAcceleration(const HybridImpedanceParameters& parameters,
+                                                const Motion& tool_C, const SpatialForce& h_e_C,
+                                                const ToolReference& reference);
 
 }  // namespace coop::control

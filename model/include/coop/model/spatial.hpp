@@ -34,8 +34,10 @@ template <class Kind>
 class SpatialVector : public Vec6 {
  public:
   SpatialVector() : Vec6(Vec6::Zero()) {}
-  /// [linear; angular] from the two parts (3 each).
-  SpatialVector(const Vec3& linear, const Vec3& angular) {
+  /// [linear; angular] from the two parts (3-vector expressions, evaluated into the halves).
+  template <class Linear, class Angular>
+  SpatialVector(const Eigen::MatrixBase<Linear>& linear,
+                const Eigen::MatrixBase<Angular>& angular) {
     head<3>() = linear;
     tail<3>() = angular;
   }

@@ -238,9 +238,9 @@ struct StepView {
   Vec3 p_Wt = Vec3::Zero();            ///< the tool point's position [m] (plant model)
   Vec3 v_Wt = Vec3::Zero();            ///< the tool point's velocity [m/s] (plant model)
   Motion tool_C;                       ///< the tool's pose and twist in {C} (plant model)
-  Vec6 h_e = Vec6::Zero();             ///< the contact model's h_e (about the tool point)
-  Vec6 h_e_measured = Vec6::Zero();    ///< the sensor's h_e (with noise when on)
-  Vec6 h_e_C = Vec6::Zero();           ///< h_e in {C}
+  SpatialForce h_e;                    ///< the contact model's h_e (about the tool point)
+  SpatialForce h_e_measured;           ///< the sensor's h_e (with noise when on)
+  SpatialForce h_e_C;                  ///< h_e in {C}
   const control::TaskSupervisor* task = nullptr;   ///< the supervisor, updated at t
   bool event = false;                              ///< a switch at this step (and at k = 0)
   const control::ControllerOutput* out = nullptr;  ///< the controller's output at t
