@@ -48,6 +48,30 @@ Recorded run(PlantKind kind, double duration, bool noise, std::uint64_t seed = 1
   return r;
 }
 
+/// The largest differences between two runs of the same steps: tool position [m], h_e [N] and
+/// every arm's grasp wrench h_i on the output rows [N].
+struct RunDifference {
+  double tool_position = 0.0, tool_wrench = 0.0, grasp_wrench = 0.0;
+};
+RunDifference maxDifference(const Recorded& a, const Recorded& b) {
+  REQUIRE(a.steps.size() == b.steps.size());
+  REQUIRE(a.result.samples.size() == b.result.samples.size());
+  RunDifference d;
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    d.tool_position =
+        std::max(d.tool_position,
+                 (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
+    d.tool_wrench = std::max(
+        d.tool_wrench, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
+  }
+  for (std::size_t row = 0; row < a.result.samples.size(); ++row)
+    for (int i = 0; i < a.result.num_arms; ++i)
+      d.grasp_wrench = std::max(
+          d.grasp_wrench,
+          (a.result.arm(row, i).wrench - b.result.arm(row, i).wrench).cwiseAbs().maxCoeff());
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("Closed loop, reduced plant, 30 s, noise off: design §7 claims", "[control][sim]") {
@@ -111,25 +135,15 @@ TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control]
   const Recorded b = run(PlantKind::Reference, 3.0, false);
   REQUIRE(a.result.complete);
   REQUIRE(b.result.complete);
-  REQUIRE(a.steps.size() == b.steps.size());
-  double dp = 0.0, df = 0.0;
-  for (std::size_t k = 0; k < a.steps.size(); ++k) {
-    dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
-    df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
-  }
-  INFO("max tool position difference " << dp << " m, max h_e difference " << df << " N");
-  CHECK(dp < 1e-6);
-  CHECK(df < 1e-4);
   // The plants' grasp wrenches h_i on every output row, the first (t0, right after the
   // controller's first step) included: both see the inputs held at that moment.
-  REQUIRE(a.result.arm_samples.size() == b.result.arm_samples.size());
-  double dh = 0.0;
-  for (std::size_t row = 0; row < a.result.samples.size(); ++row)
-    for (int i = 0; i < a.result.num_arms; ++i)
-      dh = std::max(
-          dh, (a.result.arm(row, i).wrench - b.result.arm(row, i).wrench).cwiseAbs().maxCoeff());
-  INFO("max h_i difference " << dh << " N");
-  CHECK(dh < 1e-4);
+  const RunDifference d = maxDifference(a, b);
+  INFO("max tool position difference " << d.tool_position << " m, max h_e difference "
+                                       << d.tool_wrench << " N, max h_i difference "
+                                       << d.grasp_wrench << " N");
+  CHECK(d.tool_position < 1e-6);
+  CHECK(d.tool_wrench < 1e-4);
+  CHECK(d.grasp_wrench < 1e-4);
   CHECK(std::abs(a.result.samples[0].internal_measured - b.result.samples[0].internal_measured) <
         1e-6);
   // The raster started (a force leg is in the comparison), and the welds held.
@@ -139,11 +153,7 @@ TEST_CASE("Closed loop: reduced and reference plants agree over 3 s", "[control]
   // With noise: the held sensor noise and object disturbance reach both plants alike.
   const Recorded an = run(PlantKind::Reduced, 1.0, true, 3);
   const Recorded bn = run(PlantKind::Reference, 1.0, true, 3);
-  REQUIRE(an.steps.size() == bn.steps.size());
-  double dpn = 0.0;
-  for (std::size_t k = 0; k < an.steps.size(); ++k)
-    dpn = std::max(dpn,
-                   (an.steps[k].tool_position - bn.steps[k].tool_position).cwiseAbs().maxCoeff());
+  const double dpn = maxDifference(an, bn).tool_position;
   INFO("with noise: max tool position difference " << dpn << " m");
   CHECK(dpn < 1e-6);
   CHECK((an.steps.back().tool_position - a.steps[1000].tool_position).norm() > 1e-4);
@@ -161,25 +171,15 @@ TEST_CASE("Closed loop, reference plant: grasp_joints mobilizers and constraints
   const Recorded b = run(PlantKind::Reference, 1.0, false, 1, nullptr, &mobilizers);
   REQUIRE(a.result.complete);
   REQUIRE(b.result.complete);
-  REQUIRE(a.steps.size() == b.steps.size());
-  double dp = 0.0, df = 0.0;
-  for (std::size_t k = 0; k < a.steps.size(); ++k) {
-    dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
-    df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
-  }
-  REQUIRE(a.result.samples.size() == b.result.samples.size());
-  double dh = 0.0;
-  for (std::size_t row = 0; row < a.result.samples.size(); ++row)
-    for (int i = 0; i < a.result.num_arms; ++i)
-      dh = std::max(
-          dh, (a.result.arm(row, i).wrench - b.result.arm(row, i).wrench).cwiseAbs().maxCoeff());
+  const RunDifference d = maxDifference(a, b);
   WARN("grasp_joints, 1 s: max tool position difference "
-       << dp << " m, max h_e difference " << df << " N, max h_i difference " << dh << " N");
+       << d.tool_position << " m, max h_e difference " << d.tool_wrench << " N, max h_i difference "
+       << d.grasp_wrench << " N");
   // Measured 2026-12-17: 2.7e-15 m, 1.5e-13 N, 1.4e-12 N (rounding: both take the same
   // steps); the tolerances leave about 1000x.
-  CHECK(dp < 1e-12);
-  CHECK(df < 1e-10);
-  CHECK(dh < 1e-9);
+  CHECK(d.tool_position < 1e-12);
+  CHECK(d.tool_wrench < 1e-10);
+  CHECK(d.grasp_wrench < 1e-9);
   // Arm 1's weld is still a constraint and still held.
   CHECK(b.result.metrics.max_constraint_error < 1e-9);
   CHECK(b.result.metrics.max_constraint_error > 0.0);
@@ -273,17 +273,12 @@ TEST_CASE("Closed loop: reduced and reference plants agree over the 200 s scenar
   const Recorded b = run(PlantKind::Reference, duration, false);
   REQUIRE(a.result.complete);
   REQUIRE(b.result.complete);
-  REQUIRE(a.steps.size() == b.steps.size());
-  double dp = 0.0, df = 0.0;
-  for (std::size_t k = 0; k < a.steps.size(); ++k) {
-    dp = std::max(dp, (a.steps[k].tool_position - b.steps[k].tool_position).cwiseAbs().maxCoeff());
-    df = std::max(df, (a.steps[k].tool_wrench - b.steps[k].tool_wrench).cwiseAbs().maxCoeff());
-  }
+  const RunDifference d = maxDifference(a, b);
   WARN("200 s: max tool position difference "
-       << dp << " m, max h_e difference " << df << " N; wall " << a.result.wall_seconds
-       << " s (reduced), " << b.result.wall_seconds << " s (reference)");
-  CHECK(dp < 1e-6);
-  CHECK(df < 1e-4);
+       << d.tool_position << " m, max h_e difference " << d.tool_wrench << " N; wall "
+       << a.result.wall_seconds << " s (reduced), " << b.result.wall_seconds << " s (reference)");
+  CHECK(d.tool_position < 1e-6);
+  CHECK(d.tool_wrench < 1e-4);
 }
 
 namespace {
