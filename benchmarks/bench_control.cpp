@@ -11,18 +11,17 @@
 
 #include <algorithm>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "coop/control/controller.hpp"
+#include "coop/sim/plant.hpp"
 #include "coop/sim/scenario_sections.hpp"
-#include "random_system.hpp"
+#include "coop/sim/simulation.hpp"
 
 namespace {
 
 using namespace coop;
-using namespace coop::verification;
-
-constexpr int kStates = 16;
 
 /// The fastest repetition, reported next to Google Benchmark's mean and median: on a shared
 /// host other load only ever adds time, so the minimum is the least disturbed measurement
@@ -44,32 +43,86 @@ const sim::ClosedLoopScenario& paperScenario() {
   return s;
 }
 
+/// The controller's inputs at every control step of the first kReplaySteps of the paper's run
+/// on the reduced plant (noise off): the plunge and the switch to force control at 2 s.
+struct ControlReplay {
+  using Wrench = std::decay_t<decltype(sim::StepView{}.h_e_measured)>;
+  std::vector<double> t;
+  std::vector<ObjectState> state;
+  std::vector<Wrench> h_e_measured;
+  std::vector<control::ToolReference> reference;
+  std::vector<char> event;
+  std::vector<control::AxisSelection> force_axes;
+};
+constexpr int kReplaySteps = 4096;  // a power of 2
+
+class ReplayRecorder : public sim::ClosedLoopObserver {
+ public:
+  explicit ReplayRecorder(ControlReplay& replay) : replay_(replay) {}
+  void onStep(const sim::StepView& v) override {
+    replay_.t.push_back(v.t);
+    replay_.state.push_back(*v.state);
+    replay_.h_e_measured.push_back(v.h_e_measured);
+    replay_.reference.push_back(v.task->reference());
+    replay_.event.push_back(v.event ? 1 : 0);
+    replay_.force_axes.push_back(v.task->forceAxes());
+  }
+
+ private:
+  ControlReplay& replay_;
+};
+
+const ControlReplay& paperReplay() {
+  static const ControlReplay replay = [] {
+    const sim::ClosedLoopScenario& s = paperScenario();
+    sim::RunOptions options;
+    options.noise = false;
+    auto plant = sim::makePlant(sim::PlantKind::Reduced, s.model, s.simulation.reduced,
+                                s.simulation.reference);
+    sim::ClosedLoop loop(s, *plant, options);
+    ControlReplay r;
+    ReplayRecorder recorder(r);
+    loop.addObserver(recorder);
+    while (static_cast<int>(r.t.size()) < kReplaySteps && loop.step()) {
+    }
+    return r;
+  }();
+  return replay;
+}
+
+// One control step on the inputs the closed loop gave it: the recorded measured states, sensed
+// wrenches and task references, in order, with the task's axis switches; the controller starts
+// again (reset) each time the replay wraps. Its own target then follows the measured object as
+// in the loop (max_target_offset_m reports how far it got; a benchmark on random states would
+// extrapolate the target without bound).
 void BM_ControlStep(benchmark::State& st) {
   const sim::ClosedLoopScenario& s = paperScenario();
-  Rng rng(31);
-  control::CentralizedController controller(s.model, s.controller);
-  std::vector<ObjectState> states;
-  std::vector<Vec6> wrenches;
-  for (int k = 0; k < kStates; ++k) {
-    ObjectState x = s.simulation.initial_state;
-    x.pose.p += randomVec3(rng, 0.01);
-    x.twist = randomVec6(rng, 0.1);
-    states.push_back(x);
-    wrenches.push_back(randomVec6(rng, 20.0));
+  const ControlReplay& r = paperReplay();
+  if (static_cast<int>(r.t.size()) != kReplaySteps) {
+    st.SkipWithError("the paper's closed loop ended before the replay was recorded");
+    return;
   }
-  control::ToolReference reference;
-  reference.pose.p.y() = s.task.depth;
-  reference.wrench[0] = -s.task.force;
+  control::CentralizedController controller(s.model, s.controller);
   int k = 0;
-  double t = 0.0;
   for (auto _ : st) {
-    const control::ControllerOutput& out = controller.step(t, states[k], wrenches[k], reference);
+    if (k == 0) controller.reset();
+    if (r.event[k]) controller.setForceAxes(r.force_axes[k]);
+    const control::ControllerOutput& out =
+        controller.step(r.t[k], r.state[k], r.h_e_measured[k], r.reference[k]);
     benchmark::DoNotOptimize(out.arm_wrenches_stacked.data());
     benchmark::ClobberMemory();
-    k = (k + 1) & (kStates - 1);
-    t += controller.period();
+    k = (k + 1) & (kReplaySteps - 1);
+  }
+  double max_offset = 0.0;
+  controller.reset();
+  for (int j = 0; j < kReplaySteps; ++j) {
+    if (r.event[j]) controller.setForceAxes(r.force_axes[j]);
+    const control::ControllerOutput& out =
+        controller.step(r.t[j], r.state[j], r.h_e_measured[j], r.reference[j]);
+    max_offset = std::max(max_offset, (out.object_target.pose.p - r.state[j].pose.p).norm());
   }
   st.counters["arms"] = s.model.numArms();
+  st.counters["max_target_offset_m"] = max_offset;
 }
 BENCHMARK(BM_ControlStep)
     ->Repetitions(15)

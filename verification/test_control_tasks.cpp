@@ -186,8 +186,10 @@ TEST_CASE("Floor press: acceptance, {C} columns and the contact law in the loop"
   for (const TrajectorySample& row : r.steps) {
     // {C} columns are the world ones seen from {C}.
     CHECK((row.tool_position_C - R_WC.transpose() * (row.tool_position - x_WC.p)).norm() < 1e-12);
-    CHECK((row.tool_wrench_C - unrotateSpatial(R_WC, row.tool_wrench)).norm() < 1e-9);
-    CHECK((row.reference_wrench - rotateSpatial(R_WC, row.reference_wrench_C)).norm() < 1e-9);
+    CHECK((row.tool_wrench_C - unrotateSpatial(R_WC, SpatialForce(row.tool_wrench))).norm() < 1e-9);
+    CHECK(
+        (row.reference_wrench - rotateSpatial(R_WC, SpatialForce(row.reference_wrench_C))).norm() <
+        1e-9);
     // The floor is z = 0 with {C} y = -Z: ^C y is the depth below the floor.
     CHECK(row.tool_position_C.y() == Approx(-row.tool_position.z()).margin(1e-12));
     // The contact law at the recorded tool motion: normal (k d + c d'), viscous friction.

@@ -175,8 +175,9 @@ TEST_CASE("trajectory.csv {C} columns are the world columns seen from {C} (45-de
       meas_C[j] = c[std::string("meas_") + names[j] + "_C"][k];
       ref_C[j] = c[std::string("ref_") + names[j] + "_C"][k];
     }
-    worst_f = std::max(worst_f, (tool_C - unrotateSpatial(R_WC, f_W)).norm());
-    worst_m = std::max(worst_m, (meas_C - unrotateSpatial(R_WC, wrenchAt(c, "meas_", k))).norm());
+    worst_f = std::max(worst_f, (tool_C - unrotateSpatial(R_WC, SpatialForce(f_W))).norm());
+    worst_m = std::max(
+        worst_m, (meas_C - unrotateSpatial(R_WC, SpatialForce(wrenchAt(c, "meas_", k)))).norm());
     const Vec3 ref_W = vec3At(c, "ref_fx", "ref_fy", "ref_fz", k);
     worst_r = std::max(worst_r, (ref_W - R_WC * ref_C.head<3>()).norm());
     const Vec3 ref_p_C = vec3At(c, "ref_x_C", "ref_y_C", "ref_z_C", k);

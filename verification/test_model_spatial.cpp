@@ -354,16 +354,19 @@ TEST_CASE("Eq. 48-49 (Case I, {B} fixed in {A}): rotateSpatial against finite di
     const SmoothMotion bc = randomSmoothMotion(rng);
     const Derivatives fd =
         differentiate([&](double t) { return composePose(x_ab, bc.at(t)); }, kStep);
-    CHECK(fdClose(rotateSpatial(R_ab, bc.twist()), fd.twist));                // Eq. 48
-    CHECK(fdClose(rotateSpatial(R_ab, bc.acceleration()), fd.acceleration));  // Eq. 49
+    CHECK(fdClose(rotateSpatial(R_ab, SpatialVelocity(bc.twist())), fd.twist));  // Eq. 48
+    CHECK(fdClose(rotateSpatial(R_ab, SpatialAcceleration(bc.acceleration())),
+                  fd.acceleration));  // Eq. 49
     // Case I of the general formulas, and the inverse rotation.
     const Vec6 V = composeTwist(x_ab, Vec6::Zero(), bc.at(0), bc.twist());
-    CHECK((V - rotateSpatial(R_ab, bc.twist())).norm() <= 16 * kEps * (1.0 + V.norm()));
+    CHECK((V - rotateSpatial(R_ab, SpatialVelocity(bc.twist()))).norm() <=
+          16 * kEps * (1.0 + V.norm()));
     const Vec6 A = composeAcceleration(x_ab, Vec6::Zero(), Vec6::Zero(), bc.at(0), bc.twist(),
                                        bc.acceleration());
-    CHECK((A - rotateSpatial(R_ab, bc.acceleration())).norm() <= 16 * kEps * (1.0 + A.norm()));
-    CHECK((unrotateSpatial(R_ab, rotateSpatial(R_ab, bc.twist())) - bc.twist()).norm() <=
-          16 * kEps * (1.0 + bc.twist().norm()));
+    CHECK((A - rotateSpatial(R_ab, SpatialAcceleration(bc.acceleration()))).norm() <=
+          16 * kEps * (1.0 + A.norm()));
+    CHECK((unrotateSpatial(R_ab, rotateSpatial(R_ab, SpatialVelocity(bc.twist()))) - bc.twist())
+              .norm() <= 16 * kEps * (1.0 + bc.twist().norm()));
   }
 }
 
@@ -446,6 +449,10 @@ static_assert(!std::is_assignable_v<SpatialVelocity&, SpatialForce> &&
                   !std::is_assignable_v<SpatialForce&, SpatialAcceleration>,
               "nor is assigned from another");
 static_assert(sizeof(SpatialForce) == sizeof(Vec6), "no storage beside the six numbers");
+static_assert(
+    std::is_same_v<decltype(rotateSpatial(Mat3(), SpatialForce())), SpatialForce> &&
+        std::is_same_v<decltype(unrotateSpatial(Mat3(), SpatialVelocity())), SpatialVelocity>,
+    "a rotation keeps the kind");
 
 TEST_CASE("SpatialVector: zero by default, [linear; angular] halves, Vec6 arithmetic",
           "[model][spatial]") {

@@ -117,7 +117,7 @@ const ControllerOutput& CentralizedController::step(double t, const ObjectState&
   const Mat3 R_WO = measured.pose.q.toRotationMatrix();
   const Vec3 p_ot = R_WO * model_.object.tool.p;
   const Motion tool_W = rigidGraspMotion(object_measured, model_.object.tool, p_ot);
-  out.tool_C = motionInFrame(X_WC_, tool_W);
+  detail::motionInFrameInto(X_WC_, tool_W, out.tool_C);  // motionInFrame, in place
   out.tool_wrench_C = unrotateSpatial(X_WC_.rotation(), h_e_measured);
   out.tool_error_C = toolPoseError(out.tool_C.pose, reference_C.pose);
 

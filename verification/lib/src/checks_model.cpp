@@ -433,8 +433,11 @@ CheckResult checkAppendixB(const CheckContext& context) {
       const Vec6 V1 = differentiatedTwist(x_ac1, t, h);
       const Vec6 A1 = differentiatedAcceleration(x_ac1, t, h);
       const Mat3 R_ab = P_ab.q.toRotationMatrix();
-      e48.update((rotateSpatial(R_ab, V_bc) - V1).norm() / std::max(V1.norm(), 1.0), at);
-      e49.update((rotateSpatial(R_ab, A_bc) - A1).norm() / std::max(A1.norm(), 1.0), at);
+      e48.update(
+          (rotateSpatial(R_ab, SpatialVelocity(V_bc)) - V1).norm() / std::max(V1.norm(), 1.0), at);
+      e49.update(
+          (rotateSpatial(R_ab, SpatialAcceleration(A_bc)) - A1).norm() / std::max(A1.norm(), 1.0),
+          at);
     }
     // Eq. 50-51, Case II: {C} fixed in {B}
     {

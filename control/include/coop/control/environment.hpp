@@ -146,16 +146,25 @@ inline Vec3 pointInFrame(const RigidTransform& X_WC, const Vec3& p_W) {
   return X_WC.inverseTimes(p_W);
 }
 
+namespace detail {
+/// motionInFrame written into `m_C` (not API): the controller writes its output's tool motion
+/// in place, as a copy of a returned Motion stalls on a store just made (docs/performance.md,
+/// "Store forwarding"). `m_C` must not be `motion_W`.
+inline void motionInFrameInto(const RigidTransform& X_WC, const Motion& motion_W, Motion& m_C) {
+  m_C.pose.p = pointInFrame(X_WC, motion_W.pose.p);
+  m_C.pose.q = X_WC.quaternion().conjugate() * motion_W.pose.q;
+  m_C.twist = unrotateSpatial(X_WC.rotation(), motion_W.twist);                // Eq. 48 inverted
+  m_C.acceleration = unrotateSpatial(X_WC.rotation(), motion_W.acceleration);  // Eq. 49 inverted
+}
+}  // namespace detail
+
 /// Pose, twist and acceleration of a frame, given in {W}, seen from a frame {C} fixed in {W}:
 /// ^C x = x_WC^-1 x, twist and acceleration rotated into {C} (Eq. 45 inverted, Eq. 48-49 with
 /// R_WC^T). X_WC: {C} in {W} (a Pose converts; a caller that keeps a RigidTransform forms
 /// R_WC once). Inline: in every control step (docs/performance.md).
 inline Motion motionInFrame(const RigidTransform& X_WC, const Motion& motion_W) {
   Motion m_C;
-  m_C.pose.p = pointInFrame(X_WC, motion_W.pose.p);
-  m_C.pose.q = X_WC.quaternion().conjugate() * motion_W.pose.q;
-  m_C.twist = unrotateSpatial(X_WC.rotation(), motion_W.twist);                // Eq. 48 inverted
-  m_C.acceleration = unrotateSpatial(X_WC.rotation(), motion_W.acceleration);  // Eq. 49 inverted
+  detail::motionInFrameInto(X_WC, motion_W, m_C);
   return m_C;
 }
 

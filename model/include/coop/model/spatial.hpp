@@ -241,21 +241,17 @@ SpatialAcceleration composeAccelerationAsPrinted(const Pose& x_AB, const Spatial
 /// {C} in {B}.
 Motion composeMotion(const Motion& M_AB, const Motion& M_BC);
 
-/// Eq. 48-49, special Case I ({B} not moving in {A}): rotate a twist or an acceleration of {C}
-/// in {B} (B components) into {A} components: diag(R_AB, R_AB) v. (Inline, like the other
-/// special cases below: they are in every control step.)
-inline Vec6 rotateSpatial(const Mat3& R_AB, const Vec6& v_B) {
-  Vec6 v_A;
-  v_A.head<3>().noalias() = R_AB * v_B.head<3>();
-  v_A.tail<3>().noalias() = R_AB * v_B.tail<3>();
-  return v_A;
+/// Eq. 48-49, special Case I ({B} not moving in {A}): rotate a twist, an acceleration or a
+/// wrench of {C} in {B} (B components) into {A} components: diag(R_AB, R_AB) v (6, the same
+/// kind as v_B). (Inline, like the other special cases below: they are in every control step.)
+template <class Kind>
+inline SpatialVector<Kind> rotateSpatial(const Mat3& R_AB, const SpatialVector<Kind>& v_B) {
+  return SpatialVector<Kind>(R_AB * v_B.linear(), R_AB * v_B.angular());
 }
-/// The inverse of rotateSpatial: diag(R_AB^T, R_AB^T) v.
-inline Vec6 unrotateSpatial(const Mat3& R_AB, const Vec6& v_A) {
-  Vec6 v_B;
-  v_B.head<3>().noalias() = R_AB.transpose() * v_A.head<3>();
-  v_B.tail<3>().noalias() = R_AB.transpose() * v_A.tail<3>();
-  return v_B;
+/// The inverse of rotateSpatial: diag(R_AB^T, R_AB^T) v (6, the same kind as v_A).
+template <class Kind>
+inline SpatialVector<Kind> unrotateSpatial(const Mat3& R_AB, const SpatialVector<Kind>& v_A) {
+  return SpatialVector<Kind>(R_AB.transpose() * v_A.linear(), R_AB.transpose() * v_A.angular());
 }
 
 namespace detail {
