@@ -367,6 +367,11 @@ TEST_CASE("Eq. 48-49 (Case I, {B} fixed in {A}): rotateSpatial against finite di
           16 * kEps * (1.0 + A.norm()));
     CHECK((unrotateSpatial(R_ab, rotateSpatial(R_ab, SpatialVelocity(bc.twist()))) - bc.twist())
               .norm() <= 16 * kEps * (1.0 + bc.twist().norm()));
+    // An untyped 6-vector is rotated the same way.
+    CHECK((rotateSpatial(R_ab, bc.twist()) - rotateSpatial(R_ab, SpatialVelocity(bc.twist())))
+              .norm() <= 16 * kEps * (1.0 + bc.twist().norm()));
+    CHECK((unrotateSpatial(R_ab, bc.twist()) - unrotateSpatial(R_ab, SpatialVelocity(bc.twist())))
+              .norm() <= 16 * kEps * (1.0 + bc.twist().norm()));
   }
 }
 
@@ -453,6 +458,9 @@ static_assert(
     std::is_same_v<decltype(rotateSpatial(Mat3(), SpatialForce())), SpatialForce> &&
         std::is_same_v<decltype(unrotateSpatial(Mat3(), SpatialVelocity())), SpatialVelocity>,
     "a rotation keeps the kind");
+static_assert(std::is_same_v<decltype(rotateSpatial(Mat3(), Vec6())), Vec6> &&
+                  std::is_same_v<decltype(unrotateSpatial(Mat3(), Vec6() + Vec6())), Vec6>,
+              "an untyped 6-vector stays untyped");
 
 TEST_CASE("SpatialVector: zero by default, [linear; angular] halves, Vec6 arithmetic",
           "[model][spatial]") {
@@ -468,6 +476,15 @@ TEST_CASE("SpatialVector: zero by default, [linear; angular] halves, Vec6 arithm
   CHECK(W == (Vec6() << -1, 2, 3, 8, 10, 12).finished());
   const SpatialVelocity sum = V + 2.0 * W;  // an Eigen expression converts back
   CHECK(sum == (Vec6() << -1, 6, 9, 20, 25, 30).finished());
+  // The copy and the copy assignment (written half by half) carry all six numbers.
+  const SpatialVelocity copy(W);
+  CHECK(copy == W);
+  SpatialVelocity assigned;
+  assigned = W;
+  CHECK(assigned == W);
+  const SpatialVelocity& same = assigned;
+  assigned = same;  // self-assignment keeps the value
+  CHECK(assigned == W);
 }
 
 TEST_CASE("RigidTransform holds R(q) and maps points both ways", "[model][spatial]") {

@@ -72,9 +72,7 @@ void extrapolateMotion(const Motion& segment, double tau, Motion& out) {
   out.acceleration = segment.acceleration;
 }
 
-// Eq. 22 (object model, Eq. 5-6 with the J_e that holds). Force and torque formed as halves
-// and written once: a 6-wide read of halves just stored stalls (docs/performance.md, "store
-// forwarding").
+// Eq. 22 (object model, Eq. 5-6 with the J_e that holds), in force and torque halves.
 SpatialForce objectInverseDynamics(const CooperativeModel& model, const ObjectState& state,
                                    const Mat3& R_WO, const SpatialAcceleration& object_acceleration,
                                    const SpatialForce& h_e) {

@@ -41,6 +41,18 @@ class SpatialVector : public Vec6 {
     head<3>() = linear;
     tail<3>() = angular;
   }
+  /// A copy, made as the two halves most producers write (a measured choice:
+  /// docs/performance.md, "Store forwarding").
+  SpatialVector(const SpatialVector& other) : Vec6() {
+    head<3>() = other.template head<3>();
+    tail<3>() = other.template tail<3>();
+  }
+  /// Copy assignment, half by half as the copy.
+  SpatialVector& operator=(const SpatialVector& other) {
+    head<3>() = other.template head<3>();
+    tail<3>() = other.template tail<3>();
+    return *this;
+  }
   /// From any 6-vector expression (implicit, as Vec6 is).
   template <class Derived>
   SpatialVector(const Eigen::MatrixBase<Derived>& v)
@@ -252,6 +264,14 @@ inline SpatialVector<Kind> rotateSpatial(const Mat3& R_AB, const SpatialVector<K
 template <class Kind>
 inline SpatialVector<Kind> unrotateSpatial(const Mat3& R_AB, const SpatialVector<Kind>& v_A) {
   return SpatialVector<Kind>(R_AB.transpose() * v_A.linear(), R_AB.transpose() * v_A.angular());
+}
+/// rotateSpatial of an untyped 6-vector (a Vec6 or an Eigen expression): a Vec6.
+inline Vec6 rotateSpatial(const Mat3& R_AB, const Vec6& v_B) {
+  return (Vec6() << R_AB * v_B.head<3>(), R_AB * v_B.tail<3>()).finished();
+}
+/// unrotateSpatial of an untyped 6-vector (a Vec6 or an Eigen expression): a Vec6.
+inline Vec6 unrotateSpatial(const Mat3& R_AB, const Vec6& v_A) {
+  return (Vec6() << R_AB.transpose() * v_A.head<3>(), R_AB.transpose() * v_A.tail<3>()).finished();
 }
 
 namespace detail {
