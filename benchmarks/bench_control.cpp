@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "coop/control/controller.hpp"
@@ -46,10 +45,9 @@ const sim::ClosedLoopScenario& paperScenario() {
 /// The controller's inputs at every control step of the first kReplaySteps of the paper's run
 /// on the reduced plant (noise off): the plunge and the switch to force control at 2 s.
 struct ControlReplay {
-  using Wrench = std::decay_t<decltype(sim::StepView{}.h_e_measured)>;
   std::vector<double> t;
   std::vector<ObjectState> state;
-  std::vector<Wrench> h_e_measured;
+  std::vector<SpatialForce> h_e_measured;
   std::vector<control::ToolReference> reference;
   std::vector<char> event;
   std::vector<control::AxisSelection> force_axes;

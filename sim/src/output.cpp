@@ -8,6 +8,7 @@
 #include "coop/control/task.hpp"
 #include "coop/io/interrupt.hpp"
 #include "coop/io/process.hpp"
+#include "coop/io/text.hpp"
 
 namespace coop::sim {
 
@@ -111,12 +112,6 @@ void appendNumber(std::string& line, double v) {
   line += buffer;
 }
 
-std::string formatNumber(double v) {
-  std::string s;
-  appendNumber(s, v);
-  return s;
-}
-
 /// The columns after columns(): h_o^t, then per arm (1-based) h_i^d, h_i and the EE pose,
 /// all in {W}.
 std::vector<std::pair<std::string, std::string>> appendedColumns(int num_arms) {
@@ -146,8 +141,8 @@ void writeTrajectoryCsv(const std::string& path, const ClosedLoopScenario& scena
   text.reserve(r.samples.size() * 420 + 2048);
   text += "# coop simulate: scenario " + d.scenario_path + ", plant " + plantName(r.plant) +
           ", seed " + std::to_string(r.seed) + ", noise " + (r.noise ? "on" : "off") +
-          "; control rate " + formatNumber(scenario.controller.rate) + " Hz, output rate " +
-          formatNumber(scenario.simulation.output_rate) + " Hz\n";
+          "; control rate " + io::formatNumber(scenario.controller.rate) + " Hz, output rate " +
+          io::formatNumber(scenario.simulation.output_rate) + " Hz\n";
   text +=
       "# tool_f*/tool_t*: true h_e (the tool on the environment, world, about the tool point);"
       " ref_f*: h_t^d; meas_*: the F/T sensor; tool_e*: tool orientation error in {C};"
