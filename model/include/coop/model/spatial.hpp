@@ -201,9 +201,11 @@ inline Quat integrateQuaternion(const Quat& q, const Vec3& w_world, double dt) {
   if (x2 == 0.0) return q;
   double c, s_over_speed;  // cos(half), sin(half) / speed
   if (x2 < 1e-4) {
-    // Horner in x^2: cos x = 1 - x^2/2! + x^4/4! - ..., sin(x)/x = 1 - x^2/3! + x^4/5! - ...
-    c = 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0 * (1.0 - x2 / 56.0)));
-    s_over_speed = 0.5 * dt * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0)));
+    // Horner with the reciprocals as constants, not a division per term (docs/performance.md).
+    constexpr double k2 = 1.0 / 2.0, k6 = 1.0 / 6.0, k12 = 1.0 / 12.0, k20 = 1.0 / 20.0;
+    constexpr double k30 = 1.0 / 30.0, k42 = 1.0 / 42.0, k56 = 1.0 / 56.0;
+    c = 1.0 - k2 * x2 * (1.0 - k12 * x2 * (1.0 - k30 * x2 * (1.0 - k56 * x2)));
+    s_over_speed = 0.5 * dt * (1.0 - k6 * x2 * (1.0 - k20 * x2 * (1.0 - k42 * x2)));
   } else {
     const double speed = w_world.norm(), half = 0.5 * speed * dt;
     c = std::cos(half);
